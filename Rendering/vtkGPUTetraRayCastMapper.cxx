@@ -64,7 +64,8 @@ public:
   vtkTextureObject* OpaqueDepth = nullptr; // Depth's texture, this frame
   vtkSmartPointer<vtkOpenGLVertexArrayObject> EmptyVAO;
   vtkShaderProgram* EntryProgram = nullptr; // owned by the shader cache
-  std::unique_ptr<vtkOpenGLQuadHelper> WalkQuad;
+  // The walk from entry faces [0] and from the tet holding the eye [1].
+  std::unique_ptr<vtkOpenGLQuadHelper> WalkQuad[2];
   std::unique_ptr<vtkOpenGLQuadHelper> CompositeQuad;
   unsigned int Query = 0;
 
@@ -171,9 +172,12 @@ public:
     {
       this->Context->MakeCurrent();
       this->ReleaseTargets();
-      if (this->WalkQuad)
+      for (auto& quad : this->WalkQuad)
       {
-        this->WalkQuad->ReleaseGraphicsResources(this->Context);
+        if (quad)
+        {
+          quad->ReleaseGraphicsResources(this->Context);
+        }
       }
       if (this->CompositeQuad)
       {
@@ -188,7 +192,8 @@ public:
         glDeleteQueries(1, &this->Query);
       }
     }
-    this->WalkQuad.reset();
+    this->WalkQuad[0].reset();
+    this->WalkQuad[1].reset();
     this->CompositeQuad.reset();
     this->EmptyVAO = nullptr;
     this->EntryProgram = nullptr;
@@ -204,7 +209,7 @@ public:
   void Prepare(vtkOpenGLRenderWindow* context, vtkGPUTetraRayCastMapper* self)
   {
     const std::string variant = self->GetShaderVariant();
-    if (this->Context == context && this->WalkQuad && variant == this->Variant)
+    if (this->Context == context && this->WalkQuad[0] && variant == this->Variant)
     {
       return;
     }
@@ -212,9 +217,14 @@ public:
     this->Context = context;
     this->Variant = variant;
     context->MakeCurrent();
-    const std::string walk = self->ComposeShader(vtkTetRayCastWalkFS);
+    for (int fromEye = 0; fromEye < 2; ++fromEye)
+    {
+      const std::string walk =
+        self->ComposeShader(vtkTetRayCastWalkFS, fromEye ? "#define TET_START_IN_EYE_TET\n" : "");
+      this->WalkQuad[fromEye] =
+        std::make_unique<vtkOpenGLQuadHelper>(context, nullptr, walk.c_str(), "");
+    }
     const std::string composite = self->ComposeShader(vtkTetCompositeFS);
-    this->WalkQuad = std::make_unique<vtkOpenGLQuadHelper>(context, nullptr, walk.c_str(), "");
     this->CompositeQuad =
       std::make_unique<vtkOpenGLQuadHelper>(context, nullptr, composite.c_str(), "");
     this->EmptyVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
@@ -349,14 +359,15 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
   ostate->vtkglClearColor(static_cast<float>(resumeStart), -3.0e38f, 0, 0);
   ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
 
-  vtkShaderProgram* walk = gl.WalkQuad->Program;
   auto runWalk = [&](bool fromEye) {
+    vtkOpenGLQuadHelper& quad = *gl.WalkQuad[fromEye ? 1 : 0];
+    vtkShaderProgram* walk = quad.Program;
     const int next = 1 - cur;
     gl.WalkFBO[next]->Bind();
     gl.WalkFBO[next]->ActivateDrawBuffers(2);
     ostate->vtkglDisable(GL_DEPTH_TEST);
     context->GetShaderCache()->ReadyShaderProgram(walk);
-    gl.WalkQuad->VAO->Bind();
+    quad.VAO->Bind();
     this->Buffers->Activate(walk);
     this->Table->Activate(walk);
     gl.Accum[cur]->Activate();
@@ -372,7 +383,6 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     walk->SetUniformf("tetLengthScale", static_cast<float>(lengthScale));
     const float viewport[2] = { static_cast<float>(width), static_cast<float>(height) };
     walk->SetUniform2f("tetViewportSize", viewport);
-    walk->SetUniformi("tetStartInEyeTet", fromEye ? 1 : 0);
     walk->SetUniformi("tetEyeTet", eyeTet);
     const int ev01[2] = { eyeVertices.x, eyeVertices.y };
     const int ev23[2] = { eyeVertices.z, eyeVertices.w };
@@ -380,9 +390,8 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     walk->SetUniform2i("tetEyeVertices23", ev23);
     walk->SetUniformi("tetMaxSteps", maxSteps);
     walk->SetUniformf("tetOpacityThreshold", static_cast<float>(this->OpacityThreshold));
-    walk->SetUniformi("tetMaximumIntensity", mip ? 1 : 0);
     walk->SetUniformf("tetPeelTolerance", 2e-5f);
-    gl.WalkQuad->Render();
+    quad.Render();
     gl.Accum[cur]->Deactivate();
     gl.State[cur]->Deactivate();
     gl.Entry->Deactivate();

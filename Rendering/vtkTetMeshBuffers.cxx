@@ -193,6 +193,10 @@ std::string vtkTetMeshBuffers::GetShaderDefines() const
   {
     defines += "#define TET_PACKED_TOPOLOGY\n";
   }
+  if (this->CellScalars)
+  {
+    defines += "#define TET_CELL_SCALARS\n";
+  }
   return defines;
 }
 

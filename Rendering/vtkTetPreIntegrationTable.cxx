@@ -49,65 +49,6 @@ std::vector<float> BuildPsiTable()
   return table;
 }
 
-// One piece where colour and attenuation are linear; the optical depths at
-// its ends are df and db.  Mirrors tetIntegratePiece() in the shader.
-void IntegratePiece(double df, double db, const glm::dvec3& cf, const glm::dvec3& cb,
-  glm::dvec4& acc)
-{
-  const double dmax = std::max(df, db);
-  if (dmax <= 0.0)
-  {
-    return; // transparent: emits and absorbs nothing
-  }
-  int n = 1;
-  if (dmax > vtkTetPreIntegrationTable::MaximumDepth)
-  {
-    n = std::min(4096, static_cast<int>(std::ceil(dmax / vtkTetPreIntegrationTable::MaximumDepth)));
-  }
-  for (int i = 0; i < n; ++i)
-  {
-    const double u0 = static_cast<double>(i) / n;
-    const double u1 = static_cast<double>(i + 1) / n;
-    const double d0 = (df + (db - df) * u0) / n;
-    const double d1 = (df + (db - df) * u1) / n;
-    const glm::dvec3 c0 = glm::mix(cf, cb, u0);
-    const glm::dvec3 c1 = glm::mix(cf, cb, u1);
-    const double t = std::exp(-0.5 * (d0 + d1));
-    const double psi = vtkTetPreIntegrationTable::LookupPsi(d0, d1);
-    const glm::dvec3 e = c0 - c1 * t + (c1 - c0) * psi;
-    const double remaining = 1.0 - acc.a;
-    acc += glm::dvec4(remaining * e, remaining * (1.0 - t));
-    if (1.0 - acc.a < 1e-6)
-    {
-      break;
-    }
-  }
-}
-
-// The TF on interval k (between node k and k + 1; -1 below, n - 1 above).
-void EvaluateOnInterval(vtkTetTransferFunction* tf, double s, int k, glm::dvec3& color, double& tau)
-{
-  const auto& x = tf->GetNodeScalars();
-  const auto& c = tf->GetNodeColors();
-  const auto& a = tf->GetNodeAttenuations();
-  const int n = static_cast<int>(x.size());
-  const int k0 = std::min(std::max(k, 0), n - 1);
-  const int k1 = std::min(std::max(k + 1, 0), n - 1);
-  const double span = x[k1] - x[k0];
-  const double w = span > 0.0 ? std::min(std::max((s - x[k0]) / span, 0.0), 1.0) : 0.0;
-  color = glm::mix(glm::dvec3(c[3 * k0], c[3 * k0 + 1], c[3 * k0 + 2]),
-    glm::dvec3(c[3 * k1], c[3 * k1 + 1], c[3 * k1 + 2]), w);
-  tau = a[k0] + (a[k1] - a[k0]) * w;
-  const bool outside = k < 0 || k >= n - 1;
-  if (outside && tf->GetZeroColorOutside())
-  {
-    color = glm::dvec3(0.0);
-  }
-  if (outside && tf->GetZeroOpacityOutside())
-  {
-    tau = 0.0;
-  }
-}
 }
 
 //------------------------------------------------------------------------------
@@ -172,54 +113,63 @@ double vtkTetPreIntegrationTable::LookupPsi(double df, double db)
 void vtkTetPreIntegrationTable::IntegrateSegment(
   vtkTetTransferFunction* tf, double sf, double sb, double length, double rgba[4])
 {
+  // Step for step what tetIntegrateSegment() does, in double precision.
   glm::dvec4 acc(0.0);
-  const auto& x = tf->GetNodeScalars();
-  const int n = static_cast<int>(x.size());
-  if (n > 0 && length > 0.0 && std::isfinite(sf) && std::isfinite(sb))
+  const std::vector<double>& intervals = tf->GetIntervals();
+  const int count = tf->GetNumberOfIntervals();
+  if (count > 0 && length > 0.0 && std::isfinite(sf) && std::isfinite(sb))
   {
-    glm::dvec3 c0, c1;
-    double t0, t1;
-    if (sf == sb)
+    const bool up = sb >= sf;
+    const double invDs = sb != sf ? 1.0 / (sb - sf) : 0.0;
+    double u = sf;
+    double r = 0.0;
+    // Where the shader starts depends on the ray; any start gives the same.
+    int j = 0;
+    for (int guard = 0; guard < 2 * count + 4; ++guard)
     {
-      const int k = static_cast<int>(std::upper_bound(x.begin(), x.end(), sf) - x.begin()) - 1;
-      EvaluateOnInterval(tf, sf, k, c0, t0);
-      IntegratePiece(t0 * length, t0 * length, c0, c0, acc);
-    }
-    else if (sb > sf)
-    {
-      int k = static_cast<int>(std::upper_bound(x.begin(), x.end(), sf) - x.begin()) - 1;
-      double u = sf;
-      for (int guard = 0; guard <= n; ++guard, ++k)
+      const double* a = &intervals[12 * static_cast<size_t>(j)];
+      if (u < a[0] || u > a[1])
       {
-        const double v = (k + 1 < n) ? std::min(sb, x[k + 1]) : sb;
-        EvaluateOnInterval(tf, u, k, c0, t0);
-        EvaluateOnInterval(tf, v, k, c1, t1);
-        const double l = length * (v - u) / (sb - sf);
-        IntegratePiece(t0 * l, t1 * l, c0, c1, acc);
-        if (v >= sb)
-        {
-          break;
-        }
-        u = v;
+        j += u < a[0] ? -1 : 1;
+        continue;
       }
-    }
-    else
-    {
-      int k = static_cast<int>(std::lower_bound(x.begin(), x.end(), sf) - x.begin()) - 1;
-      double u = sf;
-      for (int guard = 0; guard <= n; ++guard, --k)
+      double v = up ? std::min(sb, a[1]) : std::max(sb, a[0]);
+      bool last = v == sb;
+      double r1 = last ? 1.0 : (v - sf) * invDs;
+      const double span = a[1] - a[0];
+      const double inv = span > 0.0 ? 1.0 / span : 0.0;
+      const double wu = std::min(std::max((u - a[0]) * inv, 0.0), 1.0);
+      double wv = std::min(std::max((v - a[0]) * inv, 0.0), 1.0);
+      const double l = length * (r1 - r);
+      double du = (a[2] + (a[3] - a[2]) * wu) * l;
+      double dv = (a[2] + (a[3] - a[2]) * wv) * l;
+      const double dmax = std::max(du, dv);
+      const bool split = dmax > MaximumDepth;
+      if (split)
       {
-        const double v = (k >= 0) ? std::max(sb, x[k]) : sb;
-        EvaluateOnInterval(tf, u, k, c0, t0);
-        EvaluateOnInterval(tf, v, k, c1, t1);
-        const double l = length * (u - v) / (sf - sb);
-        IntegratePiece(t0 * l, t1 * l, c0, c1, acc);
-        if (v <= sb)
-        {
-          break;
-        }
-        u = v;
+        const double f = MaximumDepth / dmax;
+        v = u + (v - u) * f;
+        r1 = r + (r1 - r) * f;
+        wv = wu + (wv - wu) * f;
+        du *= f;
+        dv = (a[2] + (a[3] - a[2]) * wv) * l * f;
+        last = false;
       }
+      const glm::dvec3 c0(a[4], a[5], a[6]);
+      const glm::dvec3 c1(a[8], a[9], a[10]);
+      const glm::dvec3 cu = glm::mix(c0, c1, wu);
+      const glm::dvec3 cv = glm::mix(c0, c1, wv);
+      const double t = std::exp(-0.5 * (du + dv));
+      const glm::dvec3 e = cu - cv * t + (cv - cu) * LookupPsi(du, dv);
+      const double remaining = 1.0 - acc.a;
+      acc += glm::dvec4(remaining * e, remaining * (1.0 - t));
+      if (last || 1.0 - acc.a < 1e-6)
+      {
+        break;
+      }
+      j += split ? 0 : (up ? 1 : -1);
+      u = v;
+      r = r1;
     }
   }
   for (int c = 0; c < 4; ++c)
@@ -251,25 +201,23 @@ bool vtkTetPreIntegrationTable::Update(vtkOpenGLRenderWindow* context, vtkTetTra
       this->PsiTexture = nullptr;
       return false;
     }
-    this->NodesTime = 0;
+    this->IntervalsTime = 0;
   }
-  if (!this->Nodes)
+  if (!this->Intervals)
   {
-    this->Nodes = vtkSmartPointer<vtkTetBufferTexture>::New();
+    this->Intervals = vtkSmartPointer<vtkTetBufferTexture>::New();
   }
-  if (this->NodesTime != tf->GetMTime() || !this->Nodes->IsReady(context))
+  if (this->IntervalsTime != tf->GetMTime() || !this->Intervals->IsReady(context))
   {
-    const auto& packed = tf->GetPackedNodes();
-    if (!this->Nodes->Upload(
+    const auto& packed = tf->GetPackedIntervals();
+    if (!this->Intervals->Upload(
           context, packed.data(), packed.size() / 4, vtkTetBufferTexture::RGBA32F))
     {
-      vtkErrorMacro("Could not upload the transfer function: " << this->Nodes->GetLastError());
+      vtkErrorMacro("Could not upload the transfer function: " << this->Intervals->GetLastError());
       return false;
     }
-    this->NodesTime = tf->GetMTime();
-    this->NumberOfNodes = tf->GetNumberOfNodes();
-    this->ZeroOpacityOutside = tf->GetZeroOpacityOutside();
-    this->ZeroColorOutside = tf->GetZeroColorOutside();
+    this->IntervalsTime = tf->GetMTime();
+    this->NumberOfIntervals = tf->GetNumberOfIntervals();
   }
   return true;
 }
@@ -278,12 +226,10 @@ bool vtkTetPreIntegrationTable::Update(vtkOpenGLRenderWindow* context, vtkTetTra
 void vtkTetPreIntegrationTable::Activate(vtkShaderProgram* program)
 {
   this->PsiTexture->Activate();
-  this->Nodes->Activate();
+  this->Intervals->Activate();
   program->SetUniformi("tetPsiTable", this->PsiTexture->GetTextureUnit());
-  program->SetUniformi("tetTFNodes", this->Nodes->GetTextureUnit());
-  program->SetUniformi("tetTFNodeCount", this->NumberOfNodes);
-  program->SetUniformi("tetTFZeroOpacityOutside", this->ZeroOpacityOutside ? 1 : 0);
-  program->SetUniformi("tetTFZeroColorOutside", this->ZeroColorOutside ? 1 : 0);
+  program->SetUniformi("tetTFIntervals", this->Intervals->GetTextureUnit());
+  program->SetUniformi("tetTFIntervalCount", this->NumberOfIntervals);
   program->SetUniformf("tetPsiScale", static_cast<float>((N - 1) / GammaMax));
   program->SetUniformf("tetPsiSize", static_cast<float>(N));
 }
@@ -295,9 +241,9 @@ void vtkTetPreIntegrationTable::Deactivate()
   {
     this->PsiTexture->Deactivate();
   }
-  if (this->Nodes)
+  if (this->Intervals)
   {
-    this->Nodes->Deactivate();
+    this->Intervals->Deactivate();
   }
 }
 
@@ -310,18 +256,18 @@ void vtkTetPreIntegrationTable::ReleaseGraphicsResources(vtkWindow* window)
     this->PsiTexture->ReleaseGraphicsResources(window);
     this->PsiTexture = nullptr;
   }
-  if (this->Nodes)
+  if (this->Intervals)
   {
-    this->Nodes->ReleaseGraphicsResources(window);
+    this->Intervals->ReleaseGraphicsResources(window);
   }
-  this->NodesTime = 0;
+  this->IntervalsTime = 0;
 }
 
 //------------------------------------------------------------------------------
 vtkIdType vtkTetPreIntegrationTable::GetGPUMemoryBytes() const
 {
   vtkIdType bytes = this->PsiTexture ? static_cast<vtkIdType>(N) * N * 4 : 0;
-  return bytes + (this->Nodes ? this->Nodes->GetBytes() : 0);
+  return bytes + (this->Intervals ? this->Intervals->GetBytes() : 0);
 }
 
 //------------------------------------------------------------------------------
@@ -329,5 +275,5 @@ void vtkTetPreIntegrationTable::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "TableSize: " << N << "\n";
-  os << indent << "NumberOfNodes: " << this->NumberOfNodes << "\n";
+  os << indent << "NumberOfIntervals: " << this->NumberOfIntervals << "\n";
 }

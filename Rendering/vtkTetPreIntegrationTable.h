@@ -19,9 +19,10 @@
  * opacity peaks, and cost 16 MB or more per rebuild; this stays exact for
  * piecewise-linear TFs up to the Psi table's interpolation error (under
  * 1e-4).  Psi is tabulated at gamma = D / (1 + D) for D up to 64; thicker
- * pieces are split into sub-pieces (they are nearly opaque anyway).
+ * pieces are integrated in parts of depth 64 (after the first, the ray is
+ * opaque).
  *
- * The class owns the GPU side (the Psi texture and the node buffer) and a
+ * The class owns the GPU side (the Psi texture and the interval buffer) and a
  * CPU emulation of the shader's integral, which the unit tests check against
  * the exact double-precision reference.
  */
@@ -70,7 +71,7 @@ public:
     vtkTetTransferFunction* tf, double sf, double sb, double length, double rgba[4]);
 
   /**
-   * Upload what changed: the Psi texture once, the nodes when the transfer
+   * Upload what changed: the Psi texture once, the intervals when the transfer
    * function's MTime changed.  Returns false with an error if the GL lacks
    * what it needs.
    */
@@ -90,11 +91,9 @@ protected:
   ~vtkTetPreIntegrationTable() override;
 
   vtkSmartPointer<vtkTextureObject> PsiTexture;
-  vtkSmartPointer<vtkTetBufferTexture> Nodes;
-  vtkMTimeType NodesTime = 0;
-  int NumberOfNodes = 0;
-  bool ZeroOpacityOutside = false;
-  bool ZeroColorOutside = false;
+  vtkSmartPointer<vtkTetBufferTexture> Intervals;
+  vtkMTimeType IntervalsTime = 0;
+  int NumberOfIntervals = 0;
 
 private:
   vtkTetPreIntegrationTable(const vtkTetPreIntegrationTable&) = delete;

@@ -163,7 +163,6 @@ bool vtkTetTransferFunction::Update(vtkVolumeProperty* property, int convention)
   this->Color.resize(3 * n);
   this->Attenuation.resize(n);
   this->Opacity.resize(n);
-  this->Packed.resize(8 * n);
   this->MaximumAttenuation = 0.0;
   for (size_t i = 0; i < n; ++i)
   {
@@ -171,19 +170,32 @@ bool vtkTetTransferFunction::Update(vtkVolumeProperty* property, int convention)
     this->Opacity[i] = std::min(std::max(opacity->GetValue(s[i]), 0.0), 1.0);
     this->Attenuation[i] = OpacityToAttenuation(this->Opacity[i], unit, convention);
     this->MaximumAttenuation = std::max(this->MaximumAttenuation, this->Attenuation[i]);
-    float* p = &this->Packed[8 * i];
-    p[0] = static_cast<float>(s[i]);
-    p[1] = static_cast<float>(this->Attenuation[i]);
-    p[2] = static_cast<float>(this->Opacity[i]);
-    p[3] = 0.0f;
-    for (int c = 0; c < 3; ++c)
-    {
-      p[4 + c] = static_cast<float>(this->Color[3 * i + c]);
-    }
-    p[7] = 0.0f;
   }
   this->ZeroOpacityOutside = !opacity->GetClamping();
   this->ZeroColorOutside = !color->GetClamping();
+
+  this->Intervals.assign(n > 0 ? 12 * (n + 1) : 0, 0.0);
+  for (size_t j = 0; n > 0 && j <= n; ++j)
+  {
+    double* v = &this->Intervals[12 * j];
+    const bool outside = j == 0 || j == n;
+    const size_t i0 = j == 0 ? 0 : j - 1;
+    const size_t i1 = j == n ? n - 1 : j;
+    v[0] = j == 0 ? -IntervalBound : s[i0];
+    v[1] = j == n ? IntervalBound : s[i1];
+    const bool zeroOpacity = outside && this->ZeroOpacityOutside;
+    const bool zeroColor = outside && this->ZeroColorOutside;
+    v[2] = zeroOpacity ? 0.0 : this->Attenuation[i0];
+    v[3] = zeroOpacity ? 0.0 : this->Attenuation[i1];
+    for (int c = 0; c < 3; ++c)
+    {
+      v[4 + c] = zeroColor ? 0.0 : this->Color[3 * i0 + c];
+      v[8 + c] = zeroColor ? 0.0 : this->Color[3 * i1 + c];
+    }
+    v[7] = zeroOpacity ? 0.0 : this->Opacity[i0];
+    v[11] = zeroOpacity ? 0.0 : this->Opacity[i1];
+  }
+  this->Packed.assign(this->Intervals.begin(), this->Intervals.end());
 
   this->LastProperty = property;
   this->LastPropertyTime = property->GetMTime();

@@ -64,10 +64,21 @@ public:
   void Evaluate(double s, double rgb[3], double* attenuation, double* opacity) const;
 
   /**
-   * The nodes packed for the GPU: two RGBA texels per node,
-   * (s, attenuation, opacity, 0) and (r, g, b, 0).
+   * The table as intervals between consecutive nodes, what the shaders and
+   * the CPU emulation walk: interval j (0 to n) runs from node j - 1 to
+   * node j, the first and the last reach out to -/+IntervalBound with the
+   * end node's value (or zero where the TF is zero outside its range).
+   * Twelve values per interval: (lo, hi, attenuation at lo, at hi),
+   * (colour at lo, opacity at lo), (colour at hi, opacity at hi).  Empty when
+   * the table is.  Carrying the outside behaviour in the table keeps it out
+   * of the shaders' inner loop.
    */
-  const std::vector<float>& GetPackedNodes() const { return this->Packed; }
+  const std::vector<double>& GetIntervals() const { return this->Intervals; }
+  /** The intervals as GPU floats, three RGBA texels each. */
+  const std::vector<float>& GetPackedIntervals() const { return this->Packed; }
+  int GetNumberOfIntervals() const { return static_cast<int>(this->Intervals.size() / 12); }
+  /** Where the outer intervals end: beyond every finite scalar the GPU sees. */
+  static constexpr double IntervalBound = 2.0e38;
 
   ///@{
   /**
@@ -100,6 +111,7 @@ protected:
   std::vector<double> Color; // 3 per node
   std::vector<double> Attenuation;
   std::vector<double> Opacity;
+  std::vector<double> Intervals;
   std::vector<float> Packed;
   bool ZeroOpacityOutside = false;
   bool ZeroColorOutside = false;

@@ -114,10 +114,10 @@ vtkTetVolumeMapper::Frames vtkTetVolumeMapper::ComputeFrames(
 }
 
 //------------------------------------------------------------------------------
-std::string vtkTetVolumeMapper::ComposeShader(const char* source) const
+std::string vtkTetVolumeMapper::ComposeShader(const char* source, const std::string& defines) const
 {
   std::string s = source;
-  vtkShaderProgram::Substitute(s, "//TET::Common", this->Buffers->GetShaderDefines() + vtkTetCommon);
+  vtkShaderProgram::Substitute(s, "//TET::Common", this->GetShaderVariant() + defines + vtkTetCommon);
   vtkShaderProgram::Substitute(s, "//TET::PreIntegration", vtkTetPreIntegration);
   return s;
 }
@@ -125,7 +125,8 @@ std::string vtkTetVolumeMapper::ComposeShader(const char* source) const
 //------------------------------------------------------------------------------
 std::string vtkTetVolumeMapper::GetShaderVariant() const
 {
-  return this->Buffers->GetShaderDefines();
+  const bool mip = this->BlendMode == vtkUnstructuredGridVolumeMapper::MAXIMUM_INTENSITY_BLEND;
+  return this->Buffers->GetShaderDefines() + (mip ? "#define TET_MAXIMUM_INTENSITY\n" : "");
 }
 
 //------------------------------------------------------------------------------

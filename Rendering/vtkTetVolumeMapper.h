@@ -177,14 +177,15 @@ protected:
 
   /**
    * A shader's source with the shared GLSL pasted in: "//TET::Common" (mesh
-   * access and pixel rays, with the buffers' defines) and
+   * access and pixel rays, after the variant's defines and `defines`) and
    * "//TET::PreIntegration" (the exact segment integral).
    */
-  std::string ComposeShader(const char* source) const;
+  std::string ComposeShader(const char* source, const std::string& defines = "") const;
 
   /**
-   * What the composed shaders depend on besides their source (the buffers'
-   * defines): programs need rebuilding only when this changes.
+   * What the composed shaders depend on besides their source, as defines:
+   * the buffers' (layouts, cell scalars) and TET_MAXIMUM_INTENSITY for that
+   * blend mode.  Programs need rebuilding only when this changes.
    */
   std::string GetShaderVariant() const;
 

@@ -53,86 +53,103 @@ float tetOpaqueT(vec2 fragCoord, vec3 rayO, vec3 rayD)
   return clamp(dot(p - rayO, rayD) / dot(rayD, rayD), 0.0, 1.0);
 }
 
-// Plücker side tests of the pixel's ray against mesh edges (set rayO,
-// rayD, rayM before use), shared by the entry and walk passes.
+// Plücker side tests of the pixel's ray against mesh edges (tetSetRay()
+// first), shared by the entry and walk passes.
 vec3 rayO;
 vec3 rayD;
-vec3 rayM; // moment: cross(rayO, rayD)
+vec3 rayM;        // moment: cross(rayO, rayD)
+float rayInvDD;   // 1 / dot(rayD, rayD)
+vec3 rayTie1;     // the tie-break directions of tetSide, crossed with the ray
+vec3 rayTie2;
+vec3 rayTie3;
+vec2 rayNorms;    // |rayD|_1, |rayM|_1: the scale of a side's rounding error
 // 1 once a ray got stuck circling an edge: rounding-level sides then count
 // as 0 too (see tetSide).
 float tetRelaxed = 0.0;
 
-// A vertex with its share of the Plücker products: the side of the ray
-// against edge u -> v is dot(v.p, u.w) + v.m - u.m.
-struct TetVertex
-{
-  int id;
-  vec3 p;
-  vec3 w; // cross(rayD, p)
-  float m; // dot(p, rayM)
-  float s; // scalar
-};
-
-TetVertex tetVertex(int id, int tet)
-{
-  TetVertex v;
-  v.id = id;
-  v.p = tetPoint(id);
-  v.w = cross(rayD, v.p);
-  v.m = dot(v.p, rayM);
-  v.s = tetCellScalars != 0 ? tetScalar(tet) : tetScalar(id);
-  return v;
-}
-
-// The sign a ray exactly through edge p -> q takes: that of a ray moved by
-// an infinitesimal amount, its origin along two fixed generic directions,
-// then its direction along a third (simulation of simplicity).  Every tet
-// around the edge sees the same sign, and the signs of all edges belong to
-// one real (moved) line, so a ray along an edge or through a vertex still
-// crosses each tet once, in order.
-float tetTieBreak(vec3 p, vec3 q)
-{
-  const vec3 u1 = vec3(0.5773503, 0.3812141, 0.7218734);
-  const vec3 u2 = vec3(-0.2236068, 0.8944272, 0.3872983);
-  const vec3 u3 = vec3(0.6324555, -0.3162278, 0.7071068);
-  vec3 e = q - p;
-  float s = dot(e, cross(u1, rayD));
-  if (s == 0.0)
-  {
-    s = dot(e, cross(u2, rayD));
-  }
-  if (s == 0.0)
-  {
-    s = dot(u3, cross(p, q)) + dot(e, cross(rayO, u3));
-  }
-  return s < 0.0 ? -1.0e-30 : 1.0e-30;
-}
+// Fixed generic directions: a ray exactly through an edge takes the sign a
+// ray moved by an infinitesimal amount would, its origin along tetTieU1,
+// then tetTieU2, then its direction along tetTieU3 (simulation of
+// simplicity).  Every tet around the edge sees the same sign, and the signs
+// of all edges belong to one real (moved) line, so a ray along an edge or
+// through a vertex still crosses each tet once, in order.
+const vec3 tetTieU1 = vec3(0.5773503, 0.3812141, 0.7218734);
+const vec3 tetTieU2 = vec3(-0.2236068, 0.8944272, 0.3872983);
+const vec3 tetTieU3 = vec3(0.6324555, -0.3162278, 0.7071068);
 
 float tetNorm1(vec3 v)
 {
   return abs(v.x) + abs(v.y) + abs(v.z);
 }
 
-// Side of the ray against edge u -> v, evaluated canonically, never 0.
-// Exactly 0 takes the perturbed sign.  Rounding can still hand the tets
-// around an edge that a ray runs along signs no line has, and the walk
-// circles the edge without moving on; a ray that does (tetRelaxed) counts
-// values within float rounding of 0 (a bound on the error of its terms) as 0
-// too.  Not from the start: on real meshes a small but true sign must win.
+void tetSetRay(vec3 origin, vec3 direction)
+{
+  rayO = origin;
+  rayD = direction;
+  rayM = cross(rayO, rayD);
+  rayInvDD = 1.0 / dot(rayD, rayD);
+  rayTie1 = cross(tetTieU1, rayD);
+  rayTie2 = cross(tetTieU2, rayD);
+  rayTie3 = cross(rayO, tetTieU3);
+  rayNorms = vec2(tetNorm1(rayD), tetNorm1(rayM));
+}
+
+// A vertex with everything a side test needs from it, computed once per
+// vertex rather than once per edge: the side of the ray against edge
+// u -> v is dot(v.p, u.w) + v.m - u.m.
+struct TetVertex
+{
+  int id;
+  vec3 p;
+  vec3 w;  // cross(rayD, p)
+  float m; // dot(p, rayM)
+  float s; // scalar
+  float t; // ray parameter of p's projection on the ray
+  vec3 k;  // p against rayTie1..3 (the tie-break's per-vertex terms)
+  float n; // |p|_1
+};
+
+TetVertex tetVertexWithScalar(int id, float s)
+{
+  TetVertex v;
+  v.id = id;
+  v.p = tetPoint(id);
+  v.w = cross(rayD, v.p);
+  v.m = dot(v.p, rayM);
+  v.s = s;
+  v.t = dot(v.p - rayO, rayD) * rayInvDD;
+  v.k = vec3(dot(v.p, rayTie1), dot(v.p, rayTie2), dot(v.p, rayTie3));
+  v.n = tetNorm1(v.p);
+  return v;
+}
+
+TetVertex tetVertex(int id, int tet)
+{
+  return tetVertexWithScalar(id, tetCellScalars != 0 ? tetScalar(tet) : tetScalar(id));
+}
+
+// Side of the ray against edge u -> v, never 0.  Each edge is evaluated in
+// one canonical direction (lower id first), so the tets around an edge
+// agree bit for bit; an exact 0 takes the perturbed sign.  Rounding can
+// still hand the tets around an edge that a ray runs along signs no line
+// has, and the walk circles the edge without moving on; a ray that does
+// (tetRelaxed) counts values within float rounding of 0 (a bound on the
+// error of its terms) as 0 too.  Not from the start: on real meshes a small
+// but true sign must win.
 float tetSide(TetVertex u, TetVertex v)
 {
   bool forward = u.id < v.id;
-  float s = forward ? dot(v.p, u.w) + v.m - u.m : dot(u.p, v.w) + u.m - v.m;
-  bool zero = s == 0.0;
-  if (tetRelaxed > 0.0 && !zero)
-  {
-    float pu = tetNorm1(u.p);
-    float pv = tetNorm1(v.p);
-    zero = abs(s) <= 4.0e-7 * (tetNorm1(rayD) * pu * pv + tetNorm1(rayM) * (pu + pv));
-  }
-  if (zero)
-  {
-    s = forward ? tetTieBreak(u.p, v.p) : tetTieBreak(v.p, u.p);
-  }
-  return forward ? s : -s;
+  float s = forward ? dot(v.p, u.w) + v.m - u.m : -(dot(u.p, v.w) + u.m - v.m);
+  bool zero = s == 0.0 ||
+    (tetRelaxed > 0.0 &&
+      abs(s) <= 4.0e-7 * (rayNorms.x * u.n * v.n + rayNorms.y * (u.n + v.n)));
+  // The tie-break's first two terms are differences of per-vertex terms,
+  // exactly antisymmetric; the third is evaluated canonically.
+  float tie = v.k.x - u.k.x;
+  tie = tie != 0.0 ? tie : v.k.y - u.k.y;
+  vec3 lo = forward ? u.p : v.p;
+  vec3 hi = forward ? v.p : u.p;
+  float third = dot(tetTieU3, cross(lo, hi)) + (forward ? v.k.z - u.k.z : u.k.z - v.k.z);
+  tie = tie != 0.0 ? tie : (forward ? third : -third);
+  return zero ? (tie < 0.0 ? -1.0e-30 : 1.0e-30) : s;
 }

@@ -67,7 +67,9 @@ void main()
     return;
   }
   vec4 acc = vec4(0.0);
-  tetIntegrateSegment(s0, s1, (t1 - t0) * (length(tetLengthMatrix * rayD) * tetLengthScale), acc);
+  int interval = tetFindInterval(s0);
+  tetIntegrateSegment(
+    s0, s1, (t1 - t0) * (length(tetLengthMatrix * rayD) * tetLengthScale), acc, interval);
   if (acc.a <= 0.0 && dot(acc.rgb, vec3(1.0)) <= 0.0)
   {
     discard;

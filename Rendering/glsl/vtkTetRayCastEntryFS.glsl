@@ -20,9 +20,7 @@ void main()
   vec3 rayOrigin;
   vec3 rayDirection;
   tetPixelRay(gl_FragCoord.xy, rayOrigin, rayDirection);
-  rayO = rayOrigin;
-  rayD = rayDirection;
-  rayM = cross(rayO, rayD);
+  tetSetRay(rayOrigin, rayDirection);
   ivec4 f = texelFetch(tetBoundary, tetFace);
   TetVertex a = tetVertex(f.y, f.x);
   TetVertex b = tetVertex(f.z, f.x);

@@ -4,11 +4,11 @@
 // composites each tet's exact segment integral front to back.
 //
 // Exit faces come from Plücker side tests of the ray against the edges
-// through the tet's fourth vertex (Platis & Theoharis 2003).  Each edge is
-// evaluated in one canonical direction (lower vertex id first) from
-// per-vertex terms, with a fixed tie-break for a ray exactly through it, so
-// two tets sharing an edge always agree on which side the ray passes: no
-// leaks, no double counting.
+// through the tet's fourth vertex (Platis & Theoharis 2003), made watertight
+// by tetSide().  The mapper compiles one variant per blend mode, scalar
+// association and start (TET_MAXIMUM_INTENSITY, TET_CELL_SCALARS,
+// TET_START_IN_EYE_TET): on a software rasterizer a branch on a uniform
+// still costs both sides in every step.
 //TET::Common
 //TET::PreIntegration
 uniform isamplerBuffer tetNeighbors; // neighbour opposite each vertex, ascending ids
@@ -19,13 +19,11 @@ uniform isamplerBuffer tetBoundary;
 uniform sampler2D tetEntry;          // (face + 1, t, -, -), 0 when none
 uniform sampler2D tetAccum;          // premultiplied colour so far
 uniform sampler2D tetState;          // (t resume, max scalar, steps, done)
-uniform int tetStartInEyeTet;        // 1: rays start in tetEyeTet, not at faces
 uniform int tetEyeTet;
 uniform ivec2 tetEyeVertices01;      // the eye tet's vertices, positively oriented
 uniform ivec2 tetEyeVertices23;
 uniform int tetMaxSteps;
 uniform float tetOpacityThreshold;
-uniform int tetMaximumIntensity;
 uniform mat3 tetLengthMatrix;        // normalized mesh frame -> world, linear part / scale
 uniform float tetLengthScale;        // that scale
 uniform float tetPeelTolerance;      // in t, see where a ray leaves the mesh
@@ -48,23 +46,38 @@ void tetTopology(int tet, out int xorIds, out ivec4 neighbors)
 #endif
 }
 
+// The vertex `id` of `tet`; its scalar is the tet's own for cell scalars.
+TetVertex tetWalkVertex(int id, int tet)
+{
+#ifdef TET_CELL_SCALARS
+  return tetVertexWithScalar(id, 0.0);
+#else
+  return tetVertexWithScalar(id, tetScalar(id));
+#endif
+}
+
 void main()
 {
   ivec2 px = ivec2(gl_FragCoord.xy);
   vec4 acc = texelFetch(tetAccum, px, 0);
   vec4 state = texelFetch(tetState, px, 0);
+#ifdef TET_START_IN_EYE_TET
+  bool hasEntry = texCoord.x >= -1.0;
+#else
   vec4 entry = texelFetch(tetEntry, px, 0);
-  bool hasEntry = (tetStartInEyeTet != 0 || entry.x > 0.5) && texCoord.x >= -1.0;
+  bool hasEntry = entry.x > 0.5 && texCoord.x >= -1.0;
+#endif
   if (state.w > 0.5 || !hasEntry)
   {
     gl_FragData[0] = acc;
     gl_FragData[1] = state;
     return;
   }
-  tetPixelRay(gl_FragCoord.xy, rayO, rayD);
-  rayM = cross(rayO, rayD);
+  vec3 origin;
+  vec3 direction;
+  tetPixelRay(gl_FragCoord.xy, origin, direction);
+  tetSetRay(origin, direction);
   float tEnd = tetOpaqueT(gl_FragCoord.xy, rayO, rayD);
-  float invDD = 1.0 / dot(rayD, rayD);
   float lengthScale = length(tetLengthMatrix * rayD) * tetLengthScale;
 
   // The face (a, b, c) the ray enters the current tet through, ordered so
@@ -74,39 +87,39 @@ void main()
   TetVertex a;
   TetVertex b;
   TetVertex c;
-  if (tetStartInEyeTet != 0)
+#ifdef TET_START_IN_EYE_TET
+  // Among the eye tet's faces, the one the ray's line enters through
+  // (outward faces the line enters have all sides negative).
+  tet = tetEyeTet;
+  TetVertex v[4] = TetVertex[4](tetWalkVertex(tetEyeVertices01.x, tet),
+    tetWalkVertex(tetEyeVertices01.y, tet), tetWalkVertex(tetEyeVertices23.x, tet),
+    tetWalkVertex(tetEyeVertices23.y, tet));
+  ivec3 faces[4] = ivec3[4](ivec3(1, 2, 3), ivec3(0, 3, 2), ivec3(0, 1, 3), ivec3(0, 2, 1));
+  float best = -3.0e38;
+  ivec3 chosen = faces[0];
+  for (int f = 0; f < 4; ++f)
   {
-    // Among the eye tet's faces, the one the ray's line enters through
-    // (outward faces the line enters have all sides negative).
-    tet = tetEyeTet;
-    TetVertex v[4] = TetVertex[4](tetVertex(tetEyeVertices01.x, tet),
-      tetVertex(tetEyeVertices01.y, tet), tetVertex(tetEyeVertices23.x, tet),
-      tetVertex(tetEyeVertices23.y, tet));
-    ivec3 faces[4] = ivec3[4](ivec3(1, 2, 3), ivec3(0, 3, 2), ivec3(0, 1, 3), ivec3(0, 2, 1));
-    float best = -3.0e38;
-    ivec3 chosen = faces[0];
-    for (int f = 0; f < 4; ++f)
+    ivec3 i = faces[f];
+    float score =
+      min(-tetSide(v[i.x], v[i.y]), min(-tetSide(v[i.y], v[i.z]), -tetSide(v[i.z], v[i.x])));
+    if (score > best)
     {
-      ivec3 i = faces[f];
-      float score = min(-tetSide(v[i.x], v[i.y]), min(-tetSide(v[i.y], v[i.z]), -tetSide(v[i.z], v[i.x])));
-      if (score > best)
-      {
-        best = score;
-        chosen = i;
-      }
+      best = score;
+      chosen = i;
     }
-    a = v[chosen.x]; // reversed: positive sides
-    b = v[chosen.z];
-    c = v[chosen.y];
   }
-  else
-  {
-    ivec4 f = texelFetch(tetBoundary, int(entry.x + 0.5) - 1);
-    tet = f.x;
-    a = tetVertex(f.y, tet);
-    b = tetVertex(f.w, tet); // reversed: outward faces the ray enters have negative sides
-    c = tetVertex(f.z, tet);
-  }
+  a = v[chosen.x]; // reversed: positive sides
+  b = v[chosen.z];
+  c = v[chosen.y];
+  float tEntryFace = -3.0e38;
+#else
+  ivec4 f = texelFetch(tetBoundary, int(entry.x + 0.5) - 1);
+  tet = f.x;
+  a = tetWalkVertex(f.y, tet);
+  b = tetWalkVertex(f.w, tet); // reversed: outward faces the ray enters have negative sides
+  c = tetWalkVertex(f.z, tet);
+  float tEntryFace = entry.y;
+#endif
   float wa = tetSide(b, c);
   float wb = tetSide(c, a);
   float wc = tetSide(a, b);
@@ -124,9 +137,15 @@ void main()
   vec3 l = max(vec3(wa, wb, wc), 0.0);
   float lsum = l.x + l.y + l.z;
   l = lsum > 0.0 ? l / lsum : vec3(1.0 / 3.0);
-  float tIn = dot(l.x * a.p + l.y * b.p + l.z * c.p - rayO, rayD) * invDD;
+  float tIn = dot(l, vec3(a.t, b.t, c.t));
+#ifdef TET_CELL_SCALARS
+  float sIn = tetScalar(tet);
+#else
   float sIn = dot(l, vec3(a.s, b.s, c.s));
-  float tEntryFace = tetStartInEyeTet != 0 ? -3.0e38 : entry.y;
+#endif
+#ifndef TET_MAXIMUM_INTENSITY
+  int interval = tetFindInterval(sIn);
+#endif
 
   float smax = state.y;
   float steps = state.z;
@@ -139,7 +158,7 @@ void main()
     int xorIds;
     ivec4 nb;
     tetTopology(tet, xorIds, nb);
-    TetVertex d = tetVertex(xorIds ^ a.id ^ b.id ^ c.id, tet);
+    TetVertex d = tetWalkVertex(xorIds ^ a.id ^ b.id ^ c.id, tet);
     float qa = tetSide(d, a);
     float qb = tetSide(d, b);
     float qc = tetSide(d, c);
@@ -148,39 +167,29 @@ void main()
     float sAB = min(qa, -qb);
     float sBC = min(qb, -qc);
     float sCA = min(qc, -qa);
-    TetVertex n0; // the exit face (n0, n1, d), the next entry face
-    TetVertex n1;
-    int dropped;  // the entry vertex not on it
-    vec3 wn;      // sides of the new face opposite n0, n1, d
-    if (sAB >= sBC && sAB >= sCA)
-    {
-      n0 = a; n1 = b; dropped = c.id;
-      wn = vec3(-qb, qa, wc);
-    }
-    else if (sBC >= sCA)
-    {
-      n0 = b; n1 = c; dropped = a.id;
-      wn = vec3(-qc, qb, wa);
-    }
-    else
-    {
-      n0 = c; n1 = a; dropped = b.id;
-      wn = vec3(-qa, qc, wb);
-    }
+    bool exitAB = sAB >= sBC && sAB >= sCA;
+    bool exitBC = !exitAB && sBC >= sCA;
+    // The exit face (n0, n1, d), the next entry face; `dropped` is the
+    // entry vertex not on it, wn the sides opposite n0, n1, d.
+    TetVertex n0 = exitAB ? a : (exitBC ? b : c);
+    TetVertex n1 = exitAB ? b : (exitBC ? c : a);
+    int dropped = exitAB ? c.id : (exitBC ? a.id : b.id);
+    vec3 wn = exitAB ? vec3(-qb, qa, wc) : (exitBC ? vec3(-qc, qb, wa) : vec3(-qa, qc, wb));
     vec3 lx = max(wn, 0.0);
     float lxs = lx.x + lx.y + lx.z;
     lx = lxs > 0.0 ? lx / lxs : vec3(1.0 / 3.0);
-    vec3 exitPoint = lx.x * n0.p + lx.y * n1.p + lx.z * d.p;
-    float tOut = max(tIn, dot(exitPoint - rayO, rayD) * invDD);
+    float tOut = max(tIn, dot(lx, vec3(n0.t, n1.t, d.t)));
     stuck = tOut > tIn ? 0 : stuck + 1;
-    if (stuck > 32)
-    {
-      tetRelaxed = 1.0;
-    }
+    tetRelaxed = stuck > 32 ? 1.0 : tetRelaxed;
+#ifdef TET_CELL_SCALARS
+    float sOut = sIn;
+    bool missing = !(sIn < tetMissingScalar);
+#else
     float sOut = dot(lx, vec3(n0.s, n1.s, d.s));
+    bool missing = !(max(max(a.s, b.s), max(c.s, d.s)) < tetMissingScalar);
+#endif
 
     // The part of this tet's segment between the near plane and tEnd.
-    bool missing = !(max(max(a.s, b.s), max(c.s, d.s)) < tetMissingScalar);
     float t0 = max(tIn, 0.0);
     float t1 = min(tOut, tEnd);
     if (t1 > t0 && !missing)
@@ -190,16 +199,17 @@ void main()
       float f1 = span > 0.0 ? (t1 - tIn) / span : 1.0;
       float s0c = mix(sIn, sOut, f0);
       float s1c = mix(sIn, sOut, f1);
-      if (tetMaximumIntensity != 0)
-      {
-        smax = max(smax, max(s0c, s1c));
-      }
-      else
-      {
-        tetIntegrateSegment(s0c, s1c, (t1 - t0) * lengthScale, acc);
-      }
+#ifdef TET_MAXIMUM_INTENSITY
+      smax = max(smax, max(s0c, s1c));
+#else
+      tetIntegrateSegment(s0c, s1c, (t1 - t0) * lengthScale, acc, interval);
+#endif
     }
-    if (tOut >= tEnd || (tetMaximumIntensity == 0 && acc.a >= tetOpacityThreshold))
+#ifdef TET_MAXIMUM_INTENSITY
+    if (tOut >= tEnd)
+#else
+    if (tOut >= tEnd || acc.a >= tetOpacityThreshold)
+#endif
     {
       done = true;
       break;
@@ -225,11 +235,11 @@ void main()
     wb = wn.y;
     wc = wn.z;
     tIn = tOut;
+#ifdef TET_CELL_SCALARS
+    sIn = tetScalar(tet);
+#else
     sIn = sOut;
-    if (tetCellScalars != 0)
-    {
-      a.s = b.s = c.s = sIn = tetScalar(tet);
-    }
+#endif
   }
   // A ray still walking after tetMaxSteps (a malformed mesh) ends here.
   gl_FragData[0] = acc;
