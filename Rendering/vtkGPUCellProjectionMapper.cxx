@@ -434,7 +434,6 @@ void vtkGPUCellProjectionMapper::RenderVolume(
   const float viewport[2] = { static_cast<float>(width), static_cast<float>(height) };
   draw->SetUniform2f("tetViewportSize", viewport);
   draw->SetUniform4f("tetEye", glm::value_ptr(eye));
-  draw->SetUniformi("tetMaximumIntensity", mip ? 1 : 0);
   gl.EmptyVAO->Bind();
   // Faces between the eye and the near plane still rasterize; the fragment
   // shader starts their segments at the near plane.

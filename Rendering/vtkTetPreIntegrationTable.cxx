@@ -136,13 +136,11 @@ void vtkTetPreIntegrationTable::IntegrateSegment(
       double v = up ? std::min(sb, a[1]) : std::max(sb, a[0]);
       bool last = v == sb;
       double r1 = last ? 1.0 : (v - sf) * invDs;
-      const double span = a[1] - a[0];
-      const double inv = span > 0.0 ? 1.0 / span : 0.0;
-      const double wu = std::min(std::max((u - a[0]) * inv, 0.0), 1.0);
-      double wv = std::min(std::max((v - a[0]) * inv, 0.0), 1.0);
       const double l = length * (r1 - r);
-      double du = (a[2] + (a[3] - a[2]) * wu) * l;
-      double dv = (a[2] + (a[3] - a[2]) * wv) * l;
+      const double xu = u - a[0];
+      double xv = v - a[0];
+      double du = std::max(a[2] + xu * a[3], 0.0) * l;
+      double dv = std::max(a[2] + xv * a[3], 0.0) * l;
       const double dmax = std::max(du, dv);
       const bool split = dmax > MaximumDepth;
       if (split)
@@ -150,15 +148,15 @@ void vtkTetPreIntegrationTable::IntegrateSegment(
         const double f = MaximumDepth / dmax;
         v = u + (v - u) * f;
         r1 = r + (r1 - r) * f;
-        wv = wu + (wv - wu) * f;
+        xv = v - a[0];
         du *= f;
-        dv = (a[2] + (a[3] - a[2]) * wv) * l * f;
+        dv = std::max(a[2] + xv * a[3], 0.0) * l * f;
         last = false;
       }
-      const glm::dvec3 c0(a[4], a[5], a[6]);
-      const glm::dvec3 c1(a[8], a[9], a[10]);
-      const glm::dvec3 cu = glm::mix(c0, c1, wu);
-      const glm::dvec3 cv = glm::mix(c0, c1, wv);
+      const glm::dvec3 c(a[4], a[5], a[6]);
+      const glm::dvec3 dc(a[8], a[9], a[10]);
+      const glm::dvec3 cu = c + xu * dc;
+      const glm::dvec3 cv = c + xv * dc;
       const double t = std::exp(-0.5 * (du + dv));
       const glm::dvec3 e = cu - cv * t + (cv - cu) * LookupPsi(du, dv);
       const double remaining = 1.0 - acc.a;

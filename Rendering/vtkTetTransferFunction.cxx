@@ -185,15 +185,20 @@ bool vtkTetTransferFunction::Update(vtkVolumeProperty* property, int convention)
     v[1] = j == n ? IntervalBound : s[i1];
     const bool zeroOpacity = outside && this->ZeroOpacityOutside;
     const bool zeroColor = outside && this->ZeroColorOutside;
+    // Nodes that one float cannot tell apart get no slope: the GPU only
+    // ever evaluates such an interval at its low end.
+    const double span = s[i1] - s[i0];
+    const bool flat = outside || !(static_cast<float>(s[i0]) < static_cast<float>(s[i1]));
+    auto slope = [span, flat](double lo, double hi) { return flat ? 0.0 : (hi - lo) / span; };
     v[2] = zeroOpacity ? 0.0 : this->Attenuation[i0];
-    v[3] = zeroOpacity ? 0.0 : this->Attenuation[i1];
+    v[3] = zeroOpacity ? 0.0 : slope(this->Attenuation[i0], this->Attenuation[i1]);
     for (int c = 0; c < 3; ++c)
     {
       v[4 + c] = zeroColor ? 0.0 : this->Color[3 * i0 + c];
-      v[8 + c] = zeroColor ? 0.0 : this->Color[3 * i1 + c];
+      v[8 + c] = zeroColor ? 0.0 : slope(this->Color[3 * i0 + c], this->Color[3 * i1 + c]);
     }
     v[7] = zeroOpacity ? 0.0 : this->Opacity[i0];
-    v[11] = zeroOpacity ? 0.0 : this->Opacity[i1];
+    v[11] = zeroOpacity ? 0.0 : slope(this->Opacity[i0], this->Opacity[i1]);
   }
   this->Packed.assign(this->Intervals.begin(), this->Intervals.end());
 

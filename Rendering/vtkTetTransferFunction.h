@@ -68,9 +68,10 @@ public:
    * the CPU emulation walk: interval j (0 to n) runs from node j - 1 to
    * node j, the first and the last reach out to -/+IntervalBound with the
    * end node's value (or zero where the TF is zero outside its range).
-   * Twelve values per interval: (lo, hi, attenuation at lo, at hi),
-   * (colour at lo, opacity at lo), (colour at hi, opacity at hi).  Empty when
-   * the table is.  Carrying the outside behaviour in the table keeps it out
+   * Twelve values per interval: (lo, hi, attenuation at lo, its slope in
+   * s), (colour and opacity at lo), (their slopes in s), so that the value
+   * at s is the one at lo plus (s - lo) times the slope.  Empty when the
+   * table is.  Carrying the outside behaviour in the table keeps it out
    * of the shaders' inner loop.
    */
   const std::vector<double>& GetIntervals() const { return this->Intervals; }

@@ -62,6 +62,7 @@ float rayInvDD;   // 1 / dot(rayD, rayD)
 vec3 rayTie1;     // the tie-break directions of tetSide, crossed with the ray
 vec3 rayTie2;
 vec3 rayTie3;
+float rayTie3O;   // the origin against rayTie3
 vec2 rayNorms;    // |rayD|_1, |rayM|_1: the scale of a side's rounding error
 // 1 once a ray got stuck circling an edge: rounding-level sides then count
 // as 0 too (see tetSide).
@@ -90,7 +91,8 @@ void tetSetRay(vec3 origin, vec3 direction)
   rayInvDD = 1.0 / dot(rayD, rayD);
   rayTie1 = cross(tetTieU1, rayD);
   rayTie2 = cross(tetTieU2, rayD);
-  rayTie3 = cross(rayO, tetTieU3);
+  rayTie3 = cross(rayD, tetTieU3);
+  rayTie3O = dot(rayO, rayTie3);
   rayNorms = vec2(tetNorm1(rayD), tetNorm1(rayM));
 }
 
@@ -134,8 +136,7 @@ TetVertex tetVertex(int id, int tet)
 // still hand the tets around an edge that a ray runs along signs no line
 // has, and the walk circles the edge without moving on; a ray that does
 // (tetRelaxed) counts values within float rounding of 0 (a bound on the
-// error of its terms) as 0 too.  Not from the start: on real meshes a small
-// but true sign must win.
+// error of its terms) as 0 too.  Not from the start: on real meshes a small but true sign must win.
 float tetSide(TetVertex u, TetVertex v)
 {
   bool forward = u.id < v.id;
@@ -143,13 +144,17 @@ float tetSide(TetVertex u, TetVertex v)
   bool zero = s == 0.0 ||
     (tetRelaxed > 0.0 &&
       abs(s) <= 4.0e-7 * (rayNorms.x * u.n * v.n + rayNorms.y * (u.n + v.n)));
-  // The tie-break's first two terms are differences of per-vertex terms,
-  // exactly antisymmetric; the third is evaluated canonically.
+  // The perturbed sign, oriented u -> v.  Each term is exactly
+  // antisymmetric in u and v (differences of per-vertex terms, or one times
+  // a symmetric sum), so both directions of an edge get opposite signs.
+  // First two: moving the origin along tetTieU1, then tetTieU2.  Both are 0
+  // only for an edge parallel to the ray; the third, moving the direction
+  // along tetTieU3, is then (for such an edge) the sign of
+  // dot(v - u, D) dot(cross(u - O, D), tetTieU3).
   float tie = v.k.x - u.k.x;
   tie = tie != 0.0 ? tie : v.k.y - u.k.y;
-  vec3 lo = forward ? u.p : v.p;
-  vec3 hi = forward ? v.p : u.p;
-  float third = dot(tetTieU3, cross(lo, hi)) + (forward ? v.k.z - u.k.z : u.k.z - v.k.z);
-  tie = tie != 0.0 ? tie : (forward ? third : -third);
+  tie = tie != 0.0 ? tie : (v.t - u.t) * (u.k.z + v.k.z - 2.0 * rayTie3O);
+  // A ray on the edge's own line: a fixed sign for the canonical direction.
+  tie = tie != 0.0 ? tie : (forward ? 1.0 : -1.0);
   return zero ? (tie < 0.0 ? -1.0e-30 : 1.0e-30) : s;
 }

@@ -9,7 +9,7 @@
 // iteration: on a software rasterizer every instruction of a loop body
 // costs, taken or not, so the body is kept to one texel triple, one table
 // lookup and one exp.
-uniform samplerBuffer tetTFIntervals; // per interval: (lo, hi, tau lo, tau hi), (rgb, a) lo, hi
+uniform samplerBuffer tetTFIntervals; // per interval: (lo, hi, tau, dtau/ds), (rgba), d(rgba)/ds
 uniform int tetTFIntervalCount;       // 0 when the TF is empty
 uniform sampler2D tetPsiTable;        // Psi(Df, Db) at gamma = D / (1 + D)
 uniform float tetPsiScale;            // (N - 1) / gamma_max
@@ -41,7 +41,7 @@ float tetLookupPsi(float d0, float d1)
 {
   vec2 gamma = vec2(d0, d1) / (1.0 + vec2(d0, d1));
   vec2 x = clamp(gamma * tetPsiScale, 0.0, tetPsiSize - 1.0);
-  return texture(tetPsiTable, (x + 0.5) / tetPsiSize).r;
+  return textureLod(tetPsiTable, (x + 0.5) / tetPsiSize, 0.0).r;
 }
 
 // Composite the segment whose scalar runs linearly from sf to sb over world
@@ -61,9 +61,10 @@ void tetIntegrateSegment(float sf, float sb, float len, inout vec4 acc, inout in
   int j = clamp(interval, 0, tetTFIntervalCount - 1);
   for (int guard = 0; guard < 2 * tetTFIntervalCount + 4; ++guard)
   {
+    // Values at the interval's low end and their slopes in s.
     vec4 a = texelFetch(tetTFIntervals, 3 * j);
-    vec4 c0 = texelFetch(tetTFIntervals, 3 * j + 1);
-    vec4 c1 = texelFetch(tetTFIntervals, 3 * j + 2);
+    vec4 c = texelFetch(tetTFIntervals, 3 * j + 1);
+    vec4 dc = texelFetch(tetTFIntervals, 3 * j + 2);
     if (u < a.x || u > a.y)
     {
       j += u < a.x ? -1 : 1; // not there yet: seek
@@ -72,29 +73,24 @@ void tetIntegrateSegment(float sf, float sb, float len, inout vec4 acc, inout in
     float v = up ? min(sb, a.y) : max(sb, a.x);
     bool last = v == sb;
     float r1 = last ? 1.0 : (v - sf) * invDs;
-    float span = a.y - a.x;
-    float inv = span > 0.0 ? 1.0 / span : 0.0;
-    float wu = clamp((u - a.x) * inv, 0.0, 1.0);
-    float wv = clamp((v - a.x) * inv, 0.0, 1.0);
     float l = len * (r1 - r);
-    float du = mix(a.z, a.w, wu) * l;
-    float dv = mix(a.z, a.w, wv) * l;
+    float xu = u - a.x;
+    float xv = v - a.x;
+    float du = max(a.z + xu * a.w, 0.0) * l;
+    float dv = max(a.z + xv * a.w, 0.0) * l;
     // A piece too thick for the table: its first part only (nearly opaque,
     // so the ray ends right after it).
     float dmax = max(du, dv);
     bool split = dmax > tetMaxPieceDepth;
-    if (split)
-    {
-      float f = tetMaxPieceDepth / dmax;
-      v = mix(u, v, f);
-      r1 = mix(r, r1, f);
-      wv = mix(wu, wv, f);
-      du *= f;
-      dv = mix(a.z, a.w, wv) * l * f;
-      last = false;
-    }
-    vec3 cu = mix(c0.rgb, c1.rgb, wu);
-    vec3 cv = mix(c0.rgb, c1.rgb, wv);
+    float f = split ? tetMaxPieceDepth / dmax : 1.0;
+    v = split ? mix(u, v, f) : v;
+    r1 = split ? mix(r, r1, f) : r1;
+    xv = split ? v - a.x : xv;
+    du *= f;
+    dv = split ? max(a.z + xv * a.w, 0.0) * l * f : dv;
+    last = last && !split;
+    vec3 cu = c.rgb + xu * dc.rgb;
+    vec3 cv = c.rgb + xv * dc.rgb;
     float t = exp(-0.5 * (du + dv));
     vec3 e = cu - cv * t + (cv - cu) * tetLookupPsi(du, dv);
     float remaining = 1.0 - acc.a;
@@ -115,10 +111,7 @@ vec4 tetMaximumIntensityColor(float s)
 {
   int j = tetFindInterval(s);
   vec4 a = texelFetch(tetTFIntervals, 3 * j);
-  vec4 c0 = texelFetch(tetTFIntervals, 3 * j + 1);
-  vec4 c1 = texelFetch(tetTFIntervals, 3 * j + 2);
-  float span = a.y - a.x;
-  float w = span > 0.0 ? clamp((s - a.x) / span, 0.0, 1.0) : 0.0;
-  vec4 c = mix(c0, c1, w);
+  vec4 c = texelFetch(tetTFIntervals, 3 * j + 1) +
+    (clamp(s, a.x, a.y) - a.x) * texelFetch(tetTFIntervals, 3 * j + 2);
   return tetTFIntervalCount > 0 ? vec4(c.rgb * c.a, c.a) : vec4(0.0);
 }

@@ -2,12 +2,12 @@
 // TetVolume cell projection: the segment of the pixel's ray inside the tet
 // whose front face this fragment lies on, integrated exactly, premultiplied
 // (blended back to front with ONE, ONE_MINUS_SRC_ALPHA); for maximum
-// intensity, the largest scalar on it (blended with MAX).
+// intensity (TET_MAXIMUM_INTENSITY), the largest scalar on it (blended with
+// MAX).
 //TET::Common
 //TET::PreIntegration
 uniform mat3 tetLengthMatrix; // normalized mesh frame -> world, linear part / scale
 uniform float tetLengthScale; // that scale
-uniform int tetMaximumIntensity;
 flat in vec3 tetP0;
 flat in vec3 tetG1; // gradients of the barycentric coordinates of vertices 1..3
 flat in vec3 tetG2;
@@ -61,11 +61,9 @@ void main()
   float smax = max(max(tetS.x, tetS.y), max(tetS.z, tetS.w));
   float s0 = clamp(dot(a + t0 * b, tetS), smin, smax);
   float s1 = clamp(dot(a + t1 * b, tetS), smin, smax);
-  if (tetMaximumIntensity != 0)
-  {
-    gl_FragData[0] = vec4(max(s0, s1));
-    return;
-  }
+#ifdef TET_MAXIMUM_INTENSITY
+  gl_FragData[0] = vec4(max(s0, s1));
+#else
   vec4 acc = vec4(0.0);
   int interval = tetFindInterval(s0);
   tetIntegrateSegment(
@@ -75,4 +73,5 @@ void main()
     discard;
   }
   gl_FragData[0] = acc;
+#endif
 }

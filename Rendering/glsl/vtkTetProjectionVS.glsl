@@ -45,9 +45,11 @@ void main()
   vec3 p1 = tetPoint(v.y);
   vec3 p2 = tetPoint(v.z);
   vec3 p3 = tetPoint(v.w);
-  vec4 s = tetCellScalars != 0
-    ? vec4(tetScalar(tet))
-    : vec4(tetScalar(v.x), tetScalar(v.y), tetScalar(v.z), tetScalar(v.w));
+#ifdef TET_CELL_SCALARS
+  vec4 s = vec4(tetScalar(tet));
+#else
+  vec4 s = vec4(tetScalar(v.x), tetScalar(v.y), tetScalar(v.z), tetScalar(v.w));
+#endif
 
   vec4 sides = vec4(tetFaceSide(p1, p2, p3), tetFaceSide(p0, p3, p2), tetFaceSide(p0, p1, p3),
     tetFaceSide(p0, p2, p1));

@@ -169,23 +169,24 @@ void main()
     float sCA = min(qc, -qa);
     bool exitAB = sAB >= sBC && sAB >= sCA;
     bool exitBC = !exitAB && sBC >= sCA;
-    // The exit face (n0, n1, d), the next entry face; `dropped` is the
-    // entry vertex not on it, wn the sides opposite n0, n1, d.
-    TetVertex n0 = exitAB ? a : (exitBC ? b : c);
-    TetVertex n1 = exitAB ? b : (exitBC ? c : a);
+    bool exitCA = !exitAB && !exitBC;
+    // The exit face is the entry face with one vertex (`dropped`) replaced
+    // by d, in the same cyclic order: (a, b, d), (d, b, c) or (a, d, c).
+    // wn: its sides opposite its vertices in that order.
     int dropped = exitAB ? c.id : (exitBC ? a.id : b.id);
-    vec3 wn = exitAB ? vec3(-qb, qa, wc) : (exitBC ? vec3(-qc, qb, wa) : vec3(-qa, qc, wb));
+    vec3 wn = exitAB ? vec3(-qb, qa, wc) : (exitBC ? vec3(wa, -qc, qb) : vec3(qc, wb, -qa));
     vec3 lx = max(wn, 0.0);
     float lxs = lx.x + lx.y + lx.z;
     lx = lxs > 0.0 ? lx / lxs : vec3(1.0 / 3.0);
-    float tOut = max(tIn, dot(lx, vec3(n0.t, n1.t, d.t)));
+    vec3 exitT = vec3(exitBC ? d.t : a.t, exitCA ? d.t : b.t, exitAB ? d.t : c.t);
+    float tOut = max(tIn, dot(lx, exitT));
     stuck = tOut > tIn ? 0 : stuck + 1;
     tetRelaxed = stuck > 32 ? 1.0 : tetRelaxed;
 #ifdef TET_CELL_SCALARS
     float sOut = sIn;
     bool missing = !(sIn < tetMissingScalar);
 #else
-    float sOut = dot(lx, vec3(n0.s, n1.s, d.s));
+    float sOut = dot(lx, vec3(exitBC ? d.s : a.s, exitCA ? d.s : b.s, exitAB ? d.s : c.s));
     bool missing = !(max(max(a.s, b.s), max(c.s, d.s)) < tetMissingScalar);
 #endif
 
@@ -195,8 +196,9 @@ void main()
     if (t1 > t0 && !missing)
     {
       float span = tOut - tIn;
-      float f0 = span > 0.0 ? (t0 - tIn) / span : 0.0;
-      float f1 = span > 0.0 ? (t1 - tIn) / span : 1.0;
+      float inv = span > 0.0 ? 1.0 / span : 0.0;
+      float f0 = (t0 - tIn) * inv;
+      float f1 = span > 0.0 ? (t1 - tIn) * inv : 1.0;
       float s0c = mix(sIn, sOut, f0);
       float s1c = mix(sIn, sOut, f1);
 #ifdef TET_MAXIMUM_INTENSITY
@@ -228,9 +230,9 @@ void main()
       break;
     }
     tet = next;
-    a = n0;
-    b = n1;
-    c = d;
+    a = exitBC ? d : a;
+    b = exitCA ? d : b;
+    c = exitAB ? d : c;
     wa = wn.x;
     wb = wn.y;
     wc = wn.z;
