@@ -28,13 +28,20 @@ void main()
   // The exact (perturbed) test, the walk's own: the ray enters through this
   // outward face iff its sides against the face's edges are all negative.
   // Failing that, with rounding-level sides as 0 (see tetSide): for a ray
-  // exactly through a boundary vertex rounding may leave it no face at all.
-  // Such a relaxed entry only stands in for a missing exact one: it gets the
-  // far half of the depth range, where any exact entry beats it (two entries
-  // for one ray would count its first tets twice).
+  // exactly through a boundary vertex rounding may leave it no face at all,
+  // since the sides of the edges around a vertex are rounded independently.
+  // Only there: at least two of the sides must be rounding-level (the ray
+  // passes a vertex), so a ray that misses a silhouette edge by a rounding
+  // error stays out.  Such a relaxed entry only stands in for a missing
+  // exact one: it gets the far half of the depth range, where any exact
+  // entry beats it (two entries for one ray would count its first tets
+  // twice).
   bool strict = tetSide(a, b) < 0.0 && tetSide(b, c) < 0.0 && tetSide(c, a) < 0.0;
   tetRelaxed = 1.0;
-  bool relaxed = tetSide(a, b) < 0.0 && tetSide(b, c) < 0.0 && tetSide(c, a) < 0.0;
+  vec3 sides = vec3(tetSide(a, b), tetSide(b, c), tetSide(c, a));
+  bvec3 rounding = lessThanEqual(abs(sides), vec3(1.0e-30));
+  bool nearVertex = (int(rounding.x) + int(rounding.y) + int(rounding.z)) >= 2;
+  bool relaxed = all(lessThan(sides, vec3(0.0))) && nearVertex;
   if (!strict && !relaxed)
   {
     discard; // misses the face, or leaves through it

@@ -1,7 +1,9 @@
 // vtkGPUTetraRayCastMapper against the exact CPU reference on the real data:
 // LOX post, Blunt Fin and SPX, each with an oblique perspective camera, a
 // parallel camera and a close-up whose near plane cuts the mesh.  Bounds:
-// PSNR >= 50 dB and no channel off by more than 16/255.
+// PSNR >= 50 dB and no channel off by more than 16/255.  Plus LOX post's
+// parallel view at 512x512, where a ray that misses a silhouette edge by a
+// rounding error once got in through the relaxed entry test (21/255).
 #include "TetVolumeTestUtilities.h"
 
 #include "vtkDataSet.h"
@@ -13,6 +15,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <string>
+#include <vector>
 
 int TestGPUTetraRayCastAccuracy(int argc, char* argv[])
 {
@@ -27,31 +31,52 @@ int TestGPUTetraRayCastAccuracy(int argc, char* argv[])
     }
   }
   const char* cameraNames[] = { "oblique", "parallel", "closeup" };
-  int failures = 0;
+  struct Scene
+  {
+    const char* Name;
+    int Camera;
+    int Size;
+  };
+  std::vector<Scene> scenes;
   for (const char* name : { "lox", "bluntfin", "spx" })
   {
-    vtkSmartPointer<vtkDataSet> data = tetvolume_test::LoadDataset(dir, name);
-    vtkSmartPointer<vtkVolumeProperty> property = tetvolume_test::MakeProperty(data);
     for (int camera = 0; camera < 3; ++camera)
     {
-      vtkNew<vtkGPUTetraRayCastMapper> mapper;
-      mapper->SetOpacityThreshold(1.0); // the reference does not terminate early
-      vtkSmartPointer<vtkImageData> gpu =
-        tetvolume_test::RenderWithMapper(mapper, data, property, camera, size, size);
-      vtkSmartPointer<vtkImageData> ref =
-        tetvolume_test::RenderReference(data, property, camera, size, size);
-      const tetvolume_test::ImageError e = tetvolume_test::CompareImages(gpu, ref);
-      const bool ok = e.PSNR >= 50.0 && e.MaxError <= 16.0;
-      std::cout << name << " " << cameraNames[camera] << ": PSNR " << e.PSNR << " dB, max error "
-                << e.MaxError << "/255, passes " << mapper->GetLastPasses() << ", tets visited "
-                << mapper->GetLastTetsVisited() << (ok ? "" : "  FAILED") << "\n";
-      if (!ok)
-      {
-        ++failures;
-        const std::string base = tmp + "/accuracy-" + name + "-" + cameraNames[camera];
-        tetvolume_test::WritePNG(gpu, base + "-gpu.png");
-        tetvolume_test::WritePNG(ref, base + "-ref.png");
-      }
+      scenes.push_back({ name, camera, size });
+    }
+  }
+  scenes.push_back({ "lox", tetvolume_test::PARALLEL, 512 });
+  int failures = 0;
+  std::string loaded;
+  vtkSmartPointer<vtkDataSet> data;
+  vtkSmartPointer<vtkVolumeProperty> property;
+  for (const Scene& scene : scenes)
+  {
+    if (loaded != scene.Name)
+    {
+      loaded = scene.Name;
+      data = tetvolume_test::LoadDataset(dir, scene.Name);
+      property = tetvolume_test::MakeProperty(data);
+    }
+    vtkNew<vtkGPUTetraRayCastMapper> mapper;
+    mapper->SetOpacityThreshold(1.0); // the reference does not terminate early
+    vtkSmartPointer<vtkImageData> gpu = tetvolume_test::RenderWithMapper(
+      mapper, data, property, scene.Camera, scene.Size, scene.Size);
+    vtkSmartPointer<vtkImageData> ref =
+      tetvolume_test::RenderReference(data, property, scene.Camera, scene.Size, scene.Size);
+    const tetvolume_test::ImageError e = tetvolume_test::CompareImages(gpu, ref);
+    const bool ok = e.PSNR >= 50.0 && e.MaxError <= 16.0;
+    std::cout << scene.Name << " " << cameraNames[scene.Camera] << " " << scene.Size
+              << ": PSNR " << e.PSNR << " dB, max error " << e.MaxError << "/255, passes "
+              << mapper->GetLastPasses() << ", tets visited " << mapper->GetLastTetsVisited()
+              << (ok ? "" : "  FAILED") << "\n";
+    if (!ok)
+    {
+      ++failures;
+      const std::string base = tmp + "/accuracy-" + scene.Name + "-" +
+        cameraNames[scene.Camera] + "-" + std::to_string(scene.Size);
+      tetvolume_test::WritePNG(gpu, base + "-gpu.png");
+      tetvolume_test::WritePNG(ref, base + "-ref.png");
     }
   }
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;
