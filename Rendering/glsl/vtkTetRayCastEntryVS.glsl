@@ -35,10 +35,16 @@ void main()
     return; // degenerate on screen: nothing to grow
   }
   // Outward normals of the two edges at this corner, then the corner that
-  // moves both edges out by one pixel (bounded for very sharp corners).
+  // moves both edges out by one pixel.  At a needle-sharp corner that point
+  // lies far out; its distance is bounded (32 pixels), which still moves
+  // the edges near the tip out by a good part of a pixel: a sliver face is
+  // thinner than the rasterizer's precision there, and bounding the move
+  // any tighter left such pixels without their entry face.
   float orientation = area > 0.0 ? 1.0 : -1.0;
   vec2 n1 = orientation * normalize(vec2(e1.y, -e1.x));
   vec2 n2 = orientation * normalize(vec2(e2.y, -e2.x));
-  vec2 offset = (n1 + n2) / max(1.0 + dot(n1, n2), 0.25);
+  vec2 miter = (n1 + n2) / max(1.0 + dot(n1, n2), 1.0e-6);
+  float reach = length(miter);
+  vec2 offset = reach > 32.0 ? miter * (32.0 / reach) : miter;
   gl_Position.xy += offset / halfSize * gl_Position.w;
 }

@@ -1,9 +1,13 @@
 // vtkGPUTetraRayCastMapper against the exact CPU reference on the real data:
 // LOX post, Blunt Fin and SPX, each with an oblique perspective camera, a
-// parallel camera and a close-up whose near plane cuts the mesh.  Bounds:
-// PSNR >= 50 dB and no channel off by more than 16/255.  Plus LOX post's
-// parallel view at 512x512, where a ray that misses a silhouette edge by a
-// rounding error once got in through the relaxed entry test (21/255).
+// parallel camera and a close-up whose near plane cuts the mesh.  The
+// issue's bounds are PSNR >= 50 dB and no channel off by more than 16/255;
+// the mapper reaches 1/255, so the test holds it to 2/255, where a single
+// wrong pixel shows.  Plus two scenes that once had one bad pixel each: LOX
+// post's parallel view at 512x512, where a ray missing a silhouette edge by
+// a rounding error got in through the relaxed entry test (21/255), and
+// SPX's at 400x400, where the entry pass's grown triangle of a needle-thin
+// boundary face did not cover the pixel its ray enters (7/255 dark).
 #include "TetVolumeTestUtilities.h"
 
 #include "vtkDataSet.h"
@@ -46,6 +50,7 @@ int TestGPUTetraRayCastAccuracy(int argc, char* argv[])
     }
   }
   scenes.push_back({ "lox", tetvolume_test::PARALLEL, 512 });
+  scenes.push_back({ "spx", tetvolume_test::PARALLEL, 400 });
   int failures = 0;
   std::string loaded;
   vtkSmartPointer<vtkDataSet> data;
@@ -65,7 +70,7 @@ int TestGPUTetraRayCastAccuracy(int argc, char* argv[])
     vtkSmartPointer<vtkImageData> ref =
       tetvolume_test::RenderReference(data, property, scene.Camera, scene.Size, scene.Size);
     const tetvolume_test::ImageError e = tetvolume_test::CompareImages(gpu, ref);
-    const bool ok = e.PSNR >= 50.0 && e.MaxError <= 16.0;
+    const bool ok = e.PSNR >= 50.0 && e.MaxError <= 2.0;
     std::cout << scene.Name << " " << cameraNames[scene.Camera] << " " << scene.Size
               << ": PSNR " << e.PSNR << " dB, max error " << e.MaxError << "/255, passes "
               << mapper->GetLastPasses() << ", tets visited " << mapper->GetLastTetsVisited()
