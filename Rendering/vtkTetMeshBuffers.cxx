@@ -222,10 +222,6 @@ void vtkTetMeshBuffers::Activate(vtkShaderProgram* program)
       program->SetUniformi(b.Name, b.Buffer->GetTextureUnit());
     }
   }
-  if (program->IsUniformUsed("tetCellScalars"))
-  {
-    program->SetUniformi("tetCellScalars", this->CellScalars ? 1 : 0);
-  }
 }
 
 //------------------------------------------------------------------------------

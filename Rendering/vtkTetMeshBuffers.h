@@ -67,7 +67,7 @@ public:
 
   const char* GetLastError() const { return this->LastError.c_str(); }
 
-  /** Bind every buffer and set the samplers and the "tetCellScalars" flag. */
+  /** Bind every buffer and set the samplers (cell scalars are a define). */
   void Activate(vtkShaderProgram* program);
   void Deactivate();
 

@@ -1,8 +1,7 @@
 // TetVolume: mesh access and pixel rays, shared by every TetVolume shader.
 // Positions are in the normalized mesh frame of vtkTetMeshBuffers.
 uniform samplerBuffer tetPoints;  // x y z per point (RGB32F, or one float per texel)
-uniform samplerBuffer tetScalars; // per point, or per tet when tetCellScalars
-uniform int tetCellScalars;
+uniform samplerBuffer tetScalars; // per point, or per tet with TET_CELL_SCALARS
 uniform mat4 tetInvMVP;           // clip space -> normalized mesh frame
 uniform vec2 tetViewportSize;
 uniform sampler2D tetOpaqueDepth; // window depth of the opaque geometry
@@ -111,23 +110,23 @@ struct TetVertex
   float n; // |p|_1
 };
 
-TetVertex tetVertexWithScalar(int id, float s)
+// The vertex `id` of `tet`; its scalar is the tet's own for cell scalars.
+TetVertex tetVertex(int id, int tet)
 {
   TetVertex v;
   v.id = id;
   v.p = tetPoint(id);
   v.w = cross(rayD, v.p);
   v.m = dot(v.p, rayM);
-  v.s = s;
+#ifdef TET_CELL_SCALARS
+  v.s = tetScalar(tet);
+#else
+  v.s = tetScalar(id);
+#endif
   v.t = dot(v.p - rayO, rayD) * rayInvDD;
   v.k = vec3(dot(v.p, rayTie1), dot(v.p, rayTie2), dot(v.p, rayTie3));
   v.n = tetNorm1(v.p);
   return v;
-}
-
-TetVertex tetVertex(int id, int tet)
-{
-  return tetVertexWithScalar(id, tetCellScalars != 0 ? tetScalar(tet) : tetScalar(id));
 }
 
 // Side of the ray against edge u -> v, never 0.  Each edge is evaluated in
@@ -136,7 +135,8 @@ TetVertex tetVertex(int id, int tet)
 // still hand the tets around an edge that a ray runs along signs no line
 // has, and the walk circles the edge without moving on; a ray that does
 // (tetRelaxed) counts values within float rounding of 0 (a bound on the
-// error of its terms) as 0 too.  Not from the start: on real meshes a small but true sign must win.
+// error of its terms) as 0 too.  Not from the start: on real meshes a small
+// but true sign must win.
 float tetSide(TetVertex u, TetVertex v)
 {
   bool forward = u.id < v.id;

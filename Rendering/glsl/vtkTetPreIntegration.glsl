@@ -58,7 +58,7 @@ void tetIntegrateSegment(float sf, float sb, float len, inout vec4 acc, inout in
   float invDs = sb != sf ? 1.0 / (sb - sf) : 0.0;
   float u = sf;  // start of the current piece
   float r = 0.0; // its segment parameter
-  int j = clamp(interval, 0, max(tetTFIntervalCount - 1, 0));
+  int j = clamp(interval, 0, tetTFIntervalCount - 1);
   for (int guard = 0; guard < 2 * tetTFIntervalCount + 4; ++guard)
   {
     // Values at the interval's low end and their slopes in s.

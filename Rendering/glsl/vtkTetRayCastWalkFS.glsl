@@ -46,16 +46,6 @@ void tetTopology(int tet, out int xorIds, out ivec4 neighbors)
 #endif
 }
 
-// The vertex `id` of `tet`; its scalar is the tet's own for cell scalars.
-TetVertex tetWalkVertex(int id, int tet)
-{
-#ifdef TET_CELL_SCALARS
-  return tetVertexWithScalar(id, 0.0);
-#else
-  return tetVertexWithScalar(id, tetScalar(id));
-#endif
-}
-
 void main()
 {
   ivec2 px = ivec2(gl_FragCoord.xy);
@@ -91,9 +81,9 @@ void main()
   // Among the eye tet's faces, the one the ray's line enters through
   // (outward faces the line enters have all sides negative).
   tet = tetEyeTet;
-  TetVertex v[4] = TetVertex[4](tetWalkVertex(tetEyeVertices01.x, tet),
-    tetWalkVertex(tetEyeVertices01.y, tet), tetWalkVertex(tetEyeVertices23.x, tet),
-    tetWalkVertex(tetEyeVertices23.y, tet));
+  TetVertex v[4] = TetVertex[4](tetVertex(tetEyeVertices01.x, tet),
+    tetVertex(tetEyeVertices01.y, tet), tetVertex(tetEyeVertices23.x, tet),
+    tetVertex(tetEyeVertices23.y, tet));
   ivec3 faces[4] = ivec3[4](ivec3(1, 2, 3), ivec3(0, 3, 2), ivec3(0, 1, 3), ivec3(0, 2, 1));
   float best = -3.0e38;
   ivec3 chosen = faces[0];
@@ -115,9 +105,9 @@ void main()
 #else
   ivec4 f = texelFetch(tetBoundary, int(entry.x + 0.5) - 1);
   tet = f.x;
-  a = tetWalkVertex(f.y, tet);
-  b = tetWalkVertex(f.w, tet); // reversed: outward faces the ray enters have negative sides
-  c = tetWalkVertex(f.z, tet);
+  a = tetVertex(f.y, tet);
+  b = tetVertex(f.w, tet); // reversed: outward faces the ray enters have negative sides
+  c = tetVertex(f.z, tet);
   float tEntryFace = entry.y;
 #endif
   float wa = tetSide(b, c);
@@ -158,7 +148,7 @@ void main()
     int xorIds;
     ivec4 nb;
     tetTopology(tet, xorIds, nb);
-    TetVertex d = tetWalkVertex(xorIds ^ a.id ^ b.id ^ c.id, tet);
+    TetVertex d = tetVertex(xorIds ^ a.id ^ b.id ^ c.id, tet);
     float qa = tetSide(d, a);
     float qb = tetSide(d, b);
     float qc = tetSide(d, c);
