@@ -7,6 +7,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLIndexBufferObject.h"
 #include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
@@ -47,8 +48,31 @@ void SetMatrix(vtkShaderProgram* program, const char* name, const glm::dmat4& m)
   program->SetUniformMatrix4x4(name, glm::value_ptr(f));
 }
 
-// The most tets one draw of 12 vertices each can address (GLsizei).
-constexpr vtkIdType MaximumDrawnTets = VTK_INT_MAX / 12;
+// The most tets the draws can address: 4 vertex ids per tet (GLint).
+constexpr vtkIdType MaximumDrawnTets = VTK_INT_MAX / 4;
+
+// Tets per draw: their 4 * ChunkTets corners fit 16-bit indices, and one
+// index buffer of that size serves every draw through its base vertex.
+constexpr vtkIdType ChunkTets = 16384;
+
+// The 4 faces of the tets in a chunk as triangles of their corners
+// (vtkTetMesh::FaceVertexIndex: counter-clockwise seen from outside).
+std::vector<unsigned short> ChunkFaceIndices()
+{
+  std::vector<unsigned short> indices;
+  indices.reserve(static_cast<size_t>(12 * ChunkTets));
+  for (vtkIdType t = 0; t < ChunkTets; ++t)
+  {
+    for (int f = 0; f < 4; ++f)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        indices.push_back(static_cast<unsigned short>(4 * t + vtkTetMesh::FaceVertexIndex[f][c]));
+      }
+    }
+  }
+  return indices;
+}
 }
 
 //------------------------------------------------------------------------------
@@ -63,6 +87,7 @@ public:
   vtkSmartPointer<vtkOpenGLFramebufferObject> FBO;
   vtkNew<vtkTetOpaqueDepth> OpaqueDepth;
   vtkSmartPointer<vtkOpenGLVertexArrayObject> EmptyVAO;
+  vtkSmartPointer<vtkOpenGLIndexBufferObject> FaceIndices;
   vtkShaderProgram* DrawProgram = nullptr; // owned by the shader cache
   std::string DrawVariant;
   std::unique_ptr<vtkOpenGLQuadHelper> CompositeQuad;
@@ -139,10 +164,15 @@ public:
       {
         this->EmptyVAO->ReleaseGraphicsResources();
       }
+      if (this->FaceIndices)
+      {
+        this->FaceIndices->ReleaseGraphicsResources();
+      }
     }
     this->Order->ReleaseGraphicsResources(this->Context);
     this->CompositeQuad.reset();
     this->EmptyVAO = nullptr;
+    this->FaceIndices = nullptr;
     this->DrawProgram = nullptr;
     this->DrawVariant.clear();
     this->OrderSort = nullptr;
@@ -170,7 +200,10 @@ public:
     this->CompositeQuad =
       std::make_unique<vtkOpenGLQuadHelper>(context, nullptr, composite.c_str(), "");
     this->EmptyVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
-    return this->DrawProgram && this->CompositeQuad->Program;
+    this->FaceIndices = vtkSmartPointer<vtkOpenGLIndexBufferObject>::New();
+    const bool indices =
+      this->FaceIndices->Upload(ChunkFaceIndices(), vtkOpenGLBufferObject::ElementArrayBuffer);
+    return indices && this->DrawProgram && this->CompositeQuad->Program;
   }
 };
 
@@ -435,11 +468,23 @@ void vtkGPUCellProjectionMapper::RenderVolume(
   draw->SetUniform2f("tetViewportSize", viewport);
   draw->SetUniform4f("tetEye", glm::value_ptr(eye));
   gl.EmptyVAO->Bind();
+  gl.FaceIndices->Bind();
+  // Faces seen from outside wind counter-clockwise on screen unless the
+  // transform mirrors (the projection's own flip of z makes det < 0).
+  ostate->vtkglEnable(GL_CULL_FACE);
+  ostate->vtkglCullFace(glm::determinant(mvp) < 0.0 ? GL_BACK : GL_FRONT);
   // Faces between the eye and the near plane still rasterize; the fragment
   // shader starts their segments at the near plane.
   glEnable(GL_DEPTH_CLAMP);
-  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(12 * count));
+  for (size_t first = 0; first < count; first += static_cast<size_t>(ChunkTets))
+  {
+    const size_t n = std::min(count - first, static_cast<size_t>(ChunkTets));
+    glDrawElementsBaseVertex(GL_TRIANGLES, static_cast<GLsizei>(12 * n), GL_UNSIGNED_SHORT,
+      nullptr, static_cast<GLint>(4 * first));
+  }
   glDisable(GL_DEPTH_CLAMP);
+  ostate->vtkglCullFace(GL_BACK);
+  gl.FaceIndices->Release();
   gl.EmptyVAO->Release();
   gl.Order->Deactivate();
   opaqueDepth->Deactivate();

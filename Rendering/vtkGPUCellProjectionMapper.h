@@ -7,27 +7,32 @@
  * of vertex ids per tet, plus points and scalars).  Each frame the CPU sorts
  * the tets back to front (vtkMPVONCVisibilitySort by default, sharing the
  * mapper's vtkTetMesh) and uploads only that order, 4 bytes per tet, into a
- * buffer texture; nothing is uploaded when the order did not change.  One
- * attribute-less draw of 12 vertices per tet pulls each tet's data in the
- * vertex shader (gl_VertexID -> order -> vertices -> points) and keeps the
- * faces the eye sees from outside (the others degenerate to a point).  For
+ * buffer texture; nothing is uploaded when the order did not change.  The
+ * tets are drawn as their four faces over four vertices per tet, indexed
+ * (one fixed 16-bit index buffer of 16384 tets' faces, 384 KiB, drawn with
+ * a base vertex per chunk), so the vertex cache runs the vertex shader once
+ * per corner, not once per face corner.  The vertex shader pulls the tet
+ * (gl_VertexID -> order -> vertices -> points and scalars) and the
+ * rasterizer culls the faces the eye sees from behind.  For
  * each fragment of a front face the fragment shader intersects the pixel's
  * ray with the tet's four face planes (the exit is the nearest plane the ray
  * leaves through, Weiler's eq. 3.6), interpolates the scalar linearly at
  * entry and exit, and integrates the segment exactly against the transfer
- * function (tetIntegrateSegment).  The segments are blended back to front
- * (premultiplied, ONE / ONE_MINUS_SRC_ALPHA) into a float target that is
- * then composited over the scene.
+ * function (tetIntegrateSegment, from the TF interval of the tet's smallest
+ * scalar, which the vertex shader finds).  The segments are blended back to
+ * front (premultiplied, ONE / ONE_MINUS_SRC_ALPHA) into a float target that
+ * is then composited over the scene.
  *
  * - Perspective and parallel projection; rays and segment lengths are exact
  *   per pixel.  Faces between the eye and the near plane still rasterize
  *   (GL_DEPTH_CLAMP) and their segments start at the near plane.  A tet
- *   holding the eye has no front face: the vertex shader sees that (no face
- *   has the eye outside it) and draws its back faces instead, so a camera
- *   inside the mesh needs no extra pass and no search on the CPU.  Faces
- *   whose plane passes through the eye (to a relative 1e-5) are never
- *   drawn: they project to a line, which rounding would widen; so an eye
- *   exactly on a face, edge or vertex is handled too.
+ *   holding the eye has no front face: the vertex shader sees that (the
+ *   eye's barycentric coordinates are all >= 0, to a relative 1e-5, so an
+ *   eye exactly on a face, edge or vertex counts) and swaps two corners,
+ *   which turns all its faces round, so its back faces are drawn instead:
+ *   a camera inside the mesh needs no extra pass and no search on the CPU.
+ *   A mirroring volume matrix turns the winding round too (culled by the
+ *   sign of the transform's determinant).
  * - Opaque geometry (the scene's depth, captured by vtkTetOpaqueDepth, so
  *   multisampled windows work): segments end at its depth.
  * - Composite and maximum intensity blending (GL_MAX of the segments' end
@@ -44,13 +49,15 @@
  * - Statistics: GetLastTetsVisited() is the tets drawn, GetLastPasses() 1,
  *   GetLastBytesUploaded() the order's 4 bytes per tet when it changed (plus
  *   the mesh when it was uploaded).  GetGPUMemoryBytes() counts the mesh
- *   buffers, not the order (4 bytes per tet more) or the float target.
+ *   buffers, not the order (4 bytes per tet more), the index buffer or the
+ *   float target.
  *
  * The order is exact only as far as the sort is: MPVONC is exact for convex
  * acyclic meshes; across cavities and for cyclic meshes the order, and so
  * the image, may be locally wrong (see vtkMPVONCVisibilitySort).
  *
- * Needs OpenGL 3.2 with texture buffers and depth clamping (both core).
+ * Needs OpenGL 3.2 with texture buffers, depth clamping and base-vertex
+ * draws (all core).
  */
 
 #ifndef vtkGPUCellProjectionMapper_h

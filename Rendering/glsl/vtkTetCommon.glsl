@@ -25,31 +25,31 @@ float tetScalar(int i)
   return texelFetch(tetScalars, i).r;
 }
 
-vec3 tetUnproject(vec2 fragCoord, float ndcZ)
+// The pixel's ray: O on the near plane (t = 0), O + D on the far plane
+// (t = 1).  The same for perspective and parallel projections.  rayW: the
+// homogeneous w of the near and far points, for tetOpaqueT().
+void tetPixelRay(vec2 fragCoord, out vec3 rayO, out vec3 rayD, out vec2 rayW)
 {
   vec2 ndc = fragCoord / tetViewportSize * 2.0 - 1.0;
-  vec4 p = tetInvMVP * vec4(ndc, ndcZ, 1.0);
-  return p.xyz / p.w;
-}
-
-// The pixel's ray: O on the near plane (t = 0), O + D on the far plane
-// (t = 1).  The same for perspective and parallel projections.
-void tetPixelRay(vec2 fragCoord, out vec3 rayO, out vec3 rayD)
-{
-  rayO = tetUnproject(fragCoord, -1.0);
-  rayD = tetUnproject(fragCoord, 1.0) - rayO;
+  vec4 mid = tetInvMVP * vec4(ndc, 0.0, 1.0);
+  vec4 near = mid - tetInvMVP[2];
+  vec4 far = mid + tetInvMVP[2];
+  rayO = near.xyz / near.w;
+  rayD = far.xyz / far.w - rayO;
+  rayW = vec2(near.w, far.w);
 }
 
 // Ray parameter of the opaque geometry at this pixel (1 when there is none).
-float tetOpaqueT(vec2 fragCoord, vec3 rayO, vec3 rayD)
+// Window depth z is the homogeneous blend (1 - z) near + z far of the ray's
+// ends, which lies at t = z wFar / ((1 - z) wNear + z wFar).
+float tetOpaqueT(vec2 fragCoord, vec2 rayW)
 {
   float z = texelFetch(tetOpaqueDepth, ivec2(fragCoord), 0).r;
   if (z >= 1.0)
   {
     return 1.0;
   }
-  vec3 p = tetUnproject(fragCoord, 2.0 * z - 1.0);
-  return clamp(dot(p - rayO, rayD) / dot(rayD, rayD), 0.0, 1.0);
+  return clamp(z * rayW.y / ((1.0 - z) * rayW.x + z * rayW.y), 0.0, 1.0);
 }
 
 // Plücker side tests of the pixel's ray against mesh edges (tetSetRay()

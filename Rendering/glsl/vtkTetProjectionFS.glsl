@@ -13,13 +13,15 @@ flat in vec3 tetG1; // gradients of the barycentric coordinates of vertices 1..3
 flat in vec3 tetG2;
 flat in vec3 tetG3;
 flat in vec4 tetS;  // the scalars at the four vertices
+flat in int tetInterval; // the TF interval of the smallest
 //VTK::Output::Dec
 
 void main()
 {
   vec3 rayO;
   vec3 rayD;
-  tetPixelRay(gl_FragCoord.xy, rayO, rayD);
+  vec2 rayW;
+  tetPixelRay(gl_FragCoord.xy, rayO, rayD, rayW);
   // Parameters relative to the ray's point nearest vertex 0 keep the
   // barycentrics free of cancellation far from the near plane.
   float tc = dot(tetP0 - rayO, rayD) / dot(rayD, rayD);
@@ -50,7 +52,7 @@ void main()
     }
   }
   // Clip to the near plane (t = 0) and to the opaque geometry (or far plane).
-  float tEnd = tetOpaqueT(gl_FragCoord.xy, rayO, rayD);
+  float tEnd = tetOpaqueT(gl_FragCoord.xy, rayW);
   float t0 = max(lo, -tc);
   float t1 = min(hi, tEnd - tc);
   if (!(t1 > t0))
@@ -65,7 +67,7 @@ void main()
   gl_FragData[0] = vec4(max(s0, s1));
 #else
   vec4 acc = vec4(0.0);
-  int interval = tetFindInterval(s0);
+  int interval = tetInterval; // the integral seeks on from there
   tetIntegrateSegment(
     s0, s1, (t1 - t0) * (length(tetLengthMatrix * rayD) * tetLengthScale), acc, interval);
   if (acc.a <= 0.0 && dot(acc.rgb, vec3(1.0)) <= 0.0)

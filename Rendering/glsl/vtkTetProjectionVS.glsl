@@ -1,13 +1,15 @@
 //VTK::System::Dec
-// TetVolume cell projection: 12 vertices per tet, no vertex attributes.
-// Vertex k of the draw is corner k % 3 of face (k / 3) % 4 of the tet in
-// slot k / 12 of the back-to-front order.  Faces the eye does not see from
-// outside collapse to a point; a tet that has no such face holds the eye
-// (or has it on its boundary) and shows its back faces instead.  Faces
-// whose plane passes through the eye are never drawn.  The fragment shader
-// gets the tet as flat values: a vertex, the gradients of three barycentric
-// coordinates and the four scalars.
+// TetVolume cell projection: 4 vertices per tet, one per corner, drawn
+// indexed as the tet's 4 faces, so the vertex cache shades each corner once
+// (not once per face) and the rasterizer culls the faces seen from behind.
+// Vertex k is corner k % 4 of the tet in slot k / 4 of the back-to-front
+// order.  A tet that no face is seen of from outside holds the eye (or has
+// it on its boundary): it swaps two corners, which turns every face round,
+// so its back faces are drawn instead.  The fragment shader gets the tet as
+// flat values: a vertex, the gradients of three barycentric coordinates,
+// the four scalars and the TF interval of the smallest.
 //TET::Common
+//TET::PreIntegration
 uniform isamplerBuffer tetOrder;    // tet ids, back to front
 uniform isamplerBuffer tetVertices; // positively oriented vertex ids per tet
 uniform mat4 tetMVP;                // normalized mesh frame -> clip
@@ -17,28 +19,12 @@ flat out vec3 tetG1;
 flat out vec3 tetG2;
 flat out vec3 tetG3;
 flat out vec4 tetS;
-
-// The corners of faces 0..3 (vtkTetMesh::FaceVertexIndex).
-const int tetFaceCorner[12] = int[12](1, 2, 3, 0, 3, 2, 0, 1, 3, 0, 2, 1);
-
-// How far the eye is outside the plane of face (a, b, c), counter-clockwise
-// seen from outside (vtkTetMesh::FaceVertexIndex), in units of the rounding
-// tolerance: > 1 seen from outside, < -1 from inside, between: the eye is
-// on the plane and the face projects to (nearly) a line, where rounding can
-// give it any area; such faces are never drawn.
-float tetFaceSide(vec3 a, vec3 b, vec3 c)
-{
-  vec3 n = cross(b - a, c - a);
-  vec3 e = tetEye.xyz - tetEye.w * a;
-  float tolerance = 1.0e-5 * length(n) * length(e);
-  return dot(n, e) / max(tolerance, 1.0e-30);
-}
+flat out int tetInterval;
 
 void main()
 {
-  int slot = gl_VertexID / 12;
-  int k = gl_VertexID - 12 * slot;
-  int face = k / 3;
+  int slot = gl_VertexID / 4;
+  int corner = gl_VertexID - 4 * slot;
   int tet = texelFetch(tetOrder, slot).r;
   ivec4 v = texelFetch(tetVertices, tet);
   vec3 p0 = tetPoint(v.x);
@@ -51,35 +37,45 @@ void main()
   vec4 s = vec4(tetScalar(v.x), tetScalar(v.y), tetScalar(v.z), tetScalar(v.w));
 #endif
 
-  vec4 sides = vec4(tetFaceSide(p1, p2, p3), tetFaceSide(p0, p3, p2), tetFaceSide(p0, p1, p3),
-    tetFaceSide(p0, p2, p1));
-  // A tet no face of which is seen from outside holds the eye (or has it
-  // on its boundary): its back faces cover what it shows instead.
-  bool eyeInside = all(lessThanEqual(sides, vec4(1.0)));
-  float side = sides[face];
-  bool draw = eyeInside ? side < -1.0 : side > 1.0;
-
-  // Barycentric gradients: the rows of the inverse edge matrix.
+  // Barycentric gradients: the rows of the inverse edge matrix.  They are
+  // also the inward face normals over the heights, so the eye's barycentric
+  // coordinates tell which faces it sees from outside (negative ones).
   vec3 e1 = p1 - p0;
   vec3 e2 = p2 - p0;
   vec3 e3 = p3 - p0;
   vec3 c1 = cross(e2, e3);
   float det = dot(e1, c1);
+  vec3 g1 = c1 / det;
+  vec3 g2 = cross(e3, e1) / det;
+  vec3 g3 = cross(e1, e2) / det;
+  vec3 toEye = tetEye.xyz - tetEye.w * p0;
+  vec4 inward = vec4(0.0, dot(g1, toEye), dot(g2, toEye), dot(g3, toEye));
+  inward.x = tetEye.w - inward.y - inward.z - inward.w;
+  // Rounding tolerance: the eye on a face's plane counts as inside it.
+  float scale = length(toEye) * (length(g1) + length(g2) + length(g3));
+  bool eyeInside = all(greaterThanEqual(inward, vec4(-1.0e-5 * scale)));
+
   bool missing = !(max(max(s.x, s.y), max(s.z, s.w)) < tetMissingScalar);
-  if (!draw || missing || !(det > 0.0))
+  if (missing || !(det > 0.0))
   {
-    gl_Position = vec4(2.0, 2.0, 0.0, 1.0); // all three corners alike: no area
+    gl_Position = vec4(2.0, 2.0, 0.0, 1.0); // all four corners alike: no area
     tetP0 = vec3(0.0);
     tetG1 = tetG2 = tetG3 = vec3(0.0);
     tetS = vec4(0.0);
+    tetInterval = 0;
     return;
   }
   tetP0 = p0;
-  tetG1 = c1 / det;
-  tetG2 = cross(e3, e1) / det;
-  tetG3 = cross(e1, e2) / det;
+  tetG1 = g1;
+  tetG2 = g2;
+  tetG3 = g3;
   tetS = s;
-  vec3 p[4] = vec3[4](p0, p1, p2, p3);
-  vec3 corner = p[tetFaceCorner[k]];
-  gl_Position = tetMVP * vec4(corner, 1.0);
+#ifdef TET_MAXIMUM_INTENSITY
+  tetInterval = 0;
+#else
+  tetInterval = tetFindInterval(min(min(s.x, s.y), min(s.z, s.w)));
+#endif
+  int k = eyeInside && corner >= 2 ? 5 - corner : corner;
+  vec3 p = k == 0 ? p0 : (k == 1 ? p1 : (k == 2 ? p2 : p3));
+  gl_Position = tetMVP * vec4(p, 1.0);
 }

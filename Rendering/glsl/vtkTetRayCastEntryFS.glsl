@@ -19,7 +19,8 @@ void main()
   }
   vec3 rayOrigin;
   vec3 rayDirection;
-  tetPixelRay(gl_FragCoord.xy, rayOrigin, rayDirection);
+  vec2 rayW;
+  tetPixelRay(gl_FragCoord.xy, rayOrigin, rayDirection, rayW);
   tetSetRay(rayOrigin, rayDirection);
   ivec4 f = texelFetch(tetBoundary, tetFace);
   TetVertex a = tetVertex(f.y, f.x);
@@ -48,7 +49,7 @@ void main()
   }
   vec3 n = cross(b.p - a.p, c.p - a.p); // outward
   float t = dot(n, a.p - rayO) / dot(n, rayD);
-  if (!(t > state.x) || t >= tetOpaqueT(gl_FragCoord.xy, rayO, rayD))
+  if (!(t > state.x) || t >= tetOpaqueT(gl_FragCoord.xy, rayW))
   {
     discard;
   }

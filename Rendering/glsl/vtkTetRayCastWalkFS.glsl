@@ -65,9 +65,10 @@ void main()
   }
   vec3 origin;
   vec3 direction;
-  tetPixelRay(gl_FragCoord.xy, origin, direction);
+  vec2 rayW;
+  tetPixelRay(gl_FragCoord.xy, origin, direction, rayW);
   tetSetRay(origin, direction);
-  float tEnd = tetOpaqueT(gl_FragCoord.xy, rayO, rayD);
+  float tEnd = tetOpaqueT(gl_FragCoord.xy, rayW);
   float lengthScale = length(tetLengthMatrix * rayD) * tetLengthScale;
 
   // The face (a, b, c) the ray enters the current tet through, ordered so

@@ -352,26 +352,41 @@ int TestGPUCellProjectionAccuracy(int argc, char* argv[])
     failures += Report("bluntfin parallel near plane cutting", gpu, ref, 45.0, 32.0, tmp, writeAll);
   }
   {
-    // A rotated, non-uniformly scaled volume.
-    vtkSmartPointer<vtkDataSet> data = tetvolume_test::LoadDataset(dir, "lox");
-    vtkSmartPointer<vtkVolumeProperty> property = tetvolume_test::MakeProperty(data);
-    double c[3];
-    data->GetCenter(c);
-    vtkNew<vtkTransform> transform;
-    transform->Translate(c);
-    transform->RotateWXYZ(35, 0.3, -1.0, 0.4);
-    transform->Scale(1.3, 0.7, 1.1);
-    transform->Translate(-c[0], -c[1], -c[2]);
-    vtkNew<vtkCamera> camera;
-    tetvolume_test::SetCamera(camera, data, tetvolume_test::OBLIQUE);
-    const double dist = camera->GetDistance();
-    camera->SetClippingRange(0.3 * dist, dist + data->GetLength());
-    vtkNew<vtkGPUCellProjectionMapper> mapper;
-    vtkSmartPointer<vtkImageData> gpu =
-      RenderCustom(mapper, data, property, size, camera, transform->GetMatrix());
-    vtkSmartPointer<vtkImageData> ref =
-      ReferenceCustom(data, property, size, camera, transform->GetMatrix());
-    failures += Report("lox transformed volume", gpu, ref, 45.0, 32.0, tmp, writeAll);
+    // A rotated, non-uniformly scaled volume; and mirrored, which turns the
+    // faces' winding on screen round (the mapper culls by it), with the eye
+    // inside the coarse post.vtk, where the eye's tet, which shows its back
+    // faces, is large.
+    for (const double mirror : { 1.0, -1.0 })
+    {
+      vtkSmartPointer<vtkDataSet> data =
+        tetvolume_test::LoadDataset(dir, mirror > 0 ? "lox" : "post");
+      vtkSmartPointer<vtkVolumeProperty> property = tetvolume_test::MakeProperty(data);
+      double c[3];
+      data->GetCenter(c);
+      vtkNew<vtkTransform> transform;
+      transform->Translate(c);
+      transform->RotateWXYZ(35, 0.3, -1.0, 0.4);
+      transform->Scale(mirror * 1.3, 0.7, 1.1);
+      transform->Translate(-c[0], -c[1], -c[2]);
+      vtkNew<vtkCamera> camera;
+      if (mirror > 0)
+      {
+        tetvolume_test::SetCamera(camera, data, tetvolume_test::OBLIQUE);
+        const double dist = camera->GetDistance();
+        camera->SetClippingRange(0.3 * dist, dist + data->GetLength());
+      }
+      else
+      {
+        tetvolume_test::SetCamera(camera, data, tetvolume_test::CLOSE_UP);
+      }
+      vtkNew<vtkGPUCellProjectionMapper> mapper;
+      vtkSmartPointer<vtkImageData> gpu =
+        RenderCustom(mapper, data, property, size, camera, transform->GetMatrix());
+      vtkSmartPointer<vtkImageData> ref =
+        ReferenceCustom(data, property, size, camera, transform->GetMatrix());
+      failures += Report(mirror > 0 ? "lox transformed volume" : "post mirrored volume, eye inside",
+        gpu, ref, 45.0, 32.0, tmp, writeAll);
+    }
   }
   for (const char* name : { "lox", "bluntfin" })
   {
