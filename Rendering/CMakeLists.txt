@@ -27,6 +27,7 @@ set(classes
   vtkGPUTetraRayCastMapper
   vtkMPVONCVisibilitySort
   vtkTetBufferTexture
+  vtkTetCompositePass
   vtkTetMesh
   vtkTetMeshBuffers
   vtkTetOpaqueDepth

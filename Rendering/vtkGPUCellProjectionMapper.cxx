@@ -8,7 +8,6 @@
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLIndexBufferObject.h"
-#include "vtkOpenGLQuadHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
@@ -16,6 +15,7 @@
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTetBufferTexture.h"
+#include "vtkTetCompositePass.h"
 #include "vtkTetMesh.h"
 #include "vtkTetMeshBuffers.h"
 #include "vtkTetOpaqueDepth.h"
@@ -90,7 +90,7 @@ public:
   vtkSmartPointer<vtkOpenGLIndexBufferObject> FaceIndices;
   vtkShaderProgram* DrawProgram = nullptr; // owned by the shader cache
   std::string DrawVariant;
-  std::unique_ptr<vtkOpenGLQuadHelper> CompositeQuad;
+  vtkNew<vtkTetCompositePass> Composite;
   vtkSmartPointer<vtkTetBufferTexture> Order = vtkSmartPointer<vtkTetBufferTexture>::New();
 
   // What the uploaded order came from, to skip uploading the same again.
@@ -99,17 +99,6 @@ public:
   size_t OrderSize = 0;
   int OrderFront = -1;
   int OrderBack = -1;
-
-  vtkSmartPointer<vtkTextureObject> NewTexture()
-  {
-    auto t = vtkSmartPointer<vtkTextureObject>::New();
-    t->SetContext(this->Context);
-    t->SetWrapS(vtkTextureObject::ClampToEdge);
-    t->SetWrapT(vtkTextureObject::ClampToEdge);
-    t->SetMinificationFilter(vtkTextureObject::Nearest);
-    t->SetMagnificationFilter(vtkTextureObject::Nearest);
-    return t;
-  }
 
   bool Resize(int w, int h)
   {
@@ -120,8 +109,7 @@ public:
     this->ReleaseTargets();
     this->Width = w;
     this->Height = h;
-    this->Accum = this->NewTexture();
-    this->Accum->Allocate2D(w, h, 4, VTK_FLOAT);
+    this->Accum = vtkTetVolumeMapper::NewRenderTarget(this->Context, w, h, 4);
     this->FBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
     this->FBO->SetContext(this->Context);
     this->Context->GetState()->PushFramebufferBindings();
@@ -156,10 +144,7 @@ public:
     {
       this->Context->MakeCurrent();
       this->ReleaseTargets();
-      if (this->CompositeQuad)
-      {
-        this->CompositeQuad->ReleaseGraphicsResources(this->Context);
-      }
+      this->Composite->ReleaseGraphicsResources(this->Context);
       if (this->EmptyVAO)
       {
         this->EmptyVAO->ReleaseGraphicsResources();
@@ -170,7 +155,6 @@ public:
       }
     }
     this->Order->ReleaseGraphicsResources(this->Context);
-    this->CompositeQuad.reset();
     this->EmptyVAO = nullptr;
     this->FaceIndices = nullptr;
     this->DrawProgram = nullptr;
@@ -196,14 +180,13 @@ public:
     const std::string fs = self->ComposeShader(vtkTetProjectionFS);
     this->DrawProgram = context->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
     this->DrawVariant = variant;
-    const std::string composite = self->ComposeShader(vtkTetCompositeFS);
-    this->CompositeQuad =
-      std::make_unique<vtkOpenGLQuadHelper>(context, nullptr, composite.c_str(), "");
+    const bool composite =
+      this->Composite->Prepare(context, self->ComposeShader(vtkTetCompositeFS));
     this->EmptyVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
     this->FaceIndices = vtkSmartPointer<vtkOpenGLIndexBufferObject>::New();
     const bool indices =
       this->FaceIndices->Upload(ChunkFaceIndices(), vtkOpenGLBufferObject::ElementArrayBuffer);
-    return indices && this->DrawProgram && this->CompositeQuad->Program;
+    return indices && composite && this->DrawProgram;
   }
 };
 
@@ -417,15 +400,8 @@ void vtkGPUCellProjectionMapper::RenderVolume(
   }
   const bool mip = this->BlendMode == vtkUnstructuredGridVolumeMapper::MAXIMUM_INTENSITY_BLEND;
 
-  vtkOpenGLState::ScopedglViewport savedViewport(ostate);
-  vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable savedCull(ostate, GL_CULL_FACE);
+  const ScopedGLState saved(ostate);
   // The renderer's scissor box is in window pixels; our target starts at 0.
-  vtkOpenGLState::ScopedglEnableDisable savedScissor(ostate, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglDepthMask savedDepthMask(ostate);
-  vtkOpenGLState::ScopedglClearColor savedClearColor(ostate);
-  vtkOpenGLState::ScopedglBlendFuncSeparate savedBlendFunc(ostate);
   ostate->PushFramebufferBindings();
   ostate->vtkglViewport(0, 0, width, height);
   ostate->vtkglDisable(GL_DEPTH_TEST);
@@ -500,21 +476,7 @@ void vtkGPUCellProjectionMapper::RenderVolume(
   // Over the scene, in the renderer's viewport.
   ostate->PopFramebufferBindings();
   ostate->vtkglViewport(originX, originY, width, height);
-  ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  vtkShaderProgram* composite = gl.CompositeQuad->Program;
-  context->GetShaderCache()->ReadyShaderProgram(composite);
-  gl.CompositeQuad->VAO->Bind();
-  gl.Accum->Activate();
-  composite->SetUniformi("tetAccum", gl.Accum->GetTextureUnit());
-  composite->SetUniformi("tetMaxScalars", gl.Accum->GetTextureUnit()); // MIP: max in red
-  composite->SetUniformi("tetMaxScalarChannel", 0);
-  composite->SetUniformi("tetMaximumIntensity", mip ? 1 : 0);
-  // Bound even when unused: samplers of different types left on one unit
-  // make the draw fail.
-  this->Table->Activate(composite);
-  gl.CompositeQuad->Render();
-  this->Table->Deactivate();
-  gl.Accum->Deactivate();
+  gl.Composite->Render(context, gl.Accum, gl.Accum, 0, mip, this->Table); // MIP: max in red
   if (!this->RenderProblemReported)
   {
     this->LastRenderProblem.clear();

@@ -13,6 +13,7 @@
 #include "vtkOpenGLVertexArrayObject.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
+#include "vtkTetCompositePass.h"
 #include "vtkTetMesh.h"
 #include "vtkTetMeshBuffers.h"
 #include "vtkTetOpaqueDepth.h"
@@ -66,26 +67,13 @@ public:
   vtkShaderProgram* EntryProgram = nullptr; // owned by the shader cache
   // The walk from entry faces [0] and from the tet holding the eye [1].
   std::unique_ptr<vtkOpenGLQuadHelper> WalkQuad[2];
-  std::unique_ptr<vtkOpenGLQuadHelper> CompositeQuad;
+  vtkNew<vtkTetCompositePass> Composite;
   unsigned int Query = 0;
 
   vtkSmartPointer<vtkTextureObject> NewTexture(int comps, bool depth)
   {
-    auto t = vtkSmartPointer<vtkTextureObject>::New();
-    t->SetContext(this->Context);
-    t->SetWrapS(vtkTextureObject::ClampToEdge);
-    t->SetWrapT(vtkTextureObject::ClampToEdge);
-    t->SetMinificationFilter(vtkTextureObject::Nearest);
-    t->SetMagnificationFilter(vtkTextureObject::Nearest);
-    if (depth)
-    {
-      t->AllocateDepth(this->Width, this->Height, vtkTextureObject::Float32);
-    }
-    else
-    {
-      t->Allocate2D(this->Width, this->Height, comps, VTK_FLOAT);
-    }
-    return t;
+    return vtkTetVolumeMapper::NewRenderTarget(
+      this->Context, this->Width, this->Height, comps, depth);
   }
 
   bool Resize(int w, int h)
@@ -179,10 +167,7 @@ public:
           quad->ReleaseGraphicsResources(this->Context);
         }
       }
-      if (this->CompositeQuad)
-      {
-        this->CompositeQuad->ReleaseGraphicsResources(this->Context);
-      }
+      this->Composite->ReleaseGraphicsResources(this->Context);
       if (this->EmptyVAO)
       {
         this->EmptyVAO->ReleaseGraphicsResources();
@@ -194,7 +179,6 @@ public:
     }
     this->WalkQuad[0].reset();
     this->WalkQuad[1].reset();
-    this->CompositeQuad.reset();
     this->EmptyVAO = nullptr;
     this->EntryProgram = nullptr;
     this->Query = 0;
@@ -224,9 +208,7 @@ public:
       this->WalkQuad[fromEye] =
         std::make_unique<vtkOpenGLQuadHelper>(context, nullptr, walk.c_str(), "");
     }
-    const std::string composite = self->ComposeShader(vtkTetCompositeFS);
-    this->CompositeQuad =
-      std::make_unique<vtkOpenGLQuadHelper>(context, nullptr, composite.c_str(), "");
+    this->Composite->Prepare(context, self->ComposeShader(vtkTetCompositeFS));
     this->EmptyVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
     glGenQueries(1, &this->Query);
   }
@@ -333,16 +315,8 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
         std::max(4096.0, 64.0 * std::cbrt(static_cast<double>(numTets)))));
   const bool mip = this->BlendMode == vtkUnstructuredGridVolumeMapper::MAXIMUM_INTENSITY_BLEND;
 
-  vtkOpenGLState::ScopedglViewport savedViewport(ostate);
-  vtkOpenGLState::ScopedglEnableDisable savedBlend(ostate, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable savedDepthTest(ostate, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable savedCull(ostate, GL_CULL_FACE);
+  const ScopedGLState saved(ostate);
   // The renderer's scissor box is in window pixels; our targets start at 0.
-  vtkOpenGLState::ScopedglEnableDisable savedScissor(ostate, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglDepthMask savedDepthMask(ostate);
-  vtkOpenGLState::ScopedglDepthFunc savedDepthFunc(ostate);
-  vtkOpenGLState::ScopedglClearColor savedClearColor(ostate);
-  vtkOpenGLState::ScopedglBlendFuncSeparate savedBlendFunc(ostate);
   ostate->PushFramebufferBindings();
   ostate->vtkglViewport(0, 0, width, height);
   ostate->vtkglDisable(GL_BLEND);
@@ -495,25 +469,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
   // Over the scene, in the renderer's viewport.
   ostate->PopFramebufferBindings();
   ostate->vtkglViewport(originX, originY, width, height);
-  ostate->vtkglDisable(GL_DEPTH_TEST);
-  ostate->vtkglEnable(GL_BLEND);
-  ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
-  vtkShaderProgram* composite = gl.CompositeQuad->Program;
-  context->GetShaderCache()->ReadyShaderProgram(composite);
-  gl.CompositeQuad->VAO->Bind();
-  gl.Accum[cur]->Activate();
-  gl.State[cur]->Activate();
-  composite->SetUniformi("tetAccum", gl.Accum[cur]->GetTextureUnit());
-  composite->SetUniformi("tetMaxScalars", gl.State[cur]->GetTextureUnit());
-  composite->SetUniformi("tetMaxScalarChannel", 1);
-  composite->SetUniformi("tetMaximumIntensity", mip ? 1 : 0);
-  // Bound even when unused: samplers of different types left on one unit
-  // make the draw fail.
-  this->Table->Activate(composite);
-  gl.CompositeQuad->Render();
-  this->Table->Deactivate();
-  gl.Accum[cur]->Deactivate();
-  gl.State[cur]->Deactivate();
+  gl.Composite->Render(context, gl.Accum[cur], gl.State[cur], 1, mip, this->Table);
   vtkOpenGLCheckErrorMacro("failed after vtkGPUTetraRayCastMapper::RenderVolume");
 }
 

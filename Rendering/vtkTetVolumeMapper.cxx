@@ -19,10 +19,12 @@
 #include "vtkTetMeshBuffers.h"
 #include "vtkTetPreIntegrationTable.h"
 #include "vtkTetTransferFunction.h"
+#include "vtkTextureObject.h"
 #include "vtkTimerLog.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
+#include "vtk_glew.h"
 
 #include "vtkTetCommon.h"
 #include "vtkTetPreIntegration.h"
@@ -111,6 +113,41 @@ vtkTetVolumeMapper::Frames vtkTetVolumeMapper::ComputeFrames(
   f.LengthScale = maxAbs(linear, 3);
   f.LengthMatrix = linear / f.LengthScale;
   return f;
+}
+
+//------------------------------------------------------------------------------
+vtkTetVolumeMapper::ScopedGLState::ScopedGLState(vtkOpenGLState* state)
+  : Viewport(state)
+  , Blend(state, GL_BLEND)
+  , DepthTest(state, GL_DEPTH_TEST)
+  , CullFace(state, GL_CULL_FACE)
+  , Scissor(state, GL_SCISSOR_TEST)
+  , DepthMask(state)
+  , DepthFunc(state)
+  , ClearColor(state)
+  , BlendFunc(state)
+{
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkTextureObject> vtkTetVolumeMapper::NewRenderTarget(
+  vtkOpenGLRenderWindow* context, int w, int h, int components, bool depth)
+{
+  auto t = vtkSmartPointer<vtkTextureObject>::New();
+  t->SetContext(context);
+  t->SetWrapS(vtkTextureObject::ClampToEdge);
+  t->SetWrapT(vtkTextureObject::ClampToEdge);
+  t->SetMinificationFilter(vtkTextureObject::Nearest);
+  t->SetMagnificationFilter(vtkTextureObject::Nearest);
+  if (depth)
+  {
+    t->AllocateDepth(w, h, vtkTextureObject::Float32);
+  }
+  else
+  {
+    t->Allocate2D(w, h, components, VTK_FLOAT);
+  }
+  return t;
 }
 
 //------------------------------------------------------------------------------

@@ -29,7 +29,8 @@
 #include <vector> // For std::vector
 
 #ifndef __VTK_WRAP__
-#include <glm/glm.hpp> // For Frames
+#include "vtkOpenGLState.h" // For ScopedGLState
+#include <glm/glm.hpp>      // For Frames
 #endif
 
 class vtkDataArray;
@@ -40,6 +41,7 @@ class vtkTetMesh;
 class vtkTetMeshBuffers;
 class vtkTetPreIntegrationTable;
 class vtkTetTransferFunction;
+class vtkTextureObject;
 
 class VTKRENDERINGTETVOLUME_EXPORT vtkTetVolumeMapper : public vtkUnstructuredGridVolumeMapper
 {
@@ -173,7 +175,35 @@ protected:
 
   /** A VTK (row-major) matrix as GLM's column-major one. */
   static glm::dmat4 ToGLM(vtkMatrix4x4* m);
+
+  /**
+   * The GL state the mappers' passes change, as the scene had it, put back
+   * when this goes out of scope.
+   */
+  class ScopedGLState
+  {
+  public:
+    explicit ScopedGLState(vtkOpenGLState* state);
+
+  private:
+    vtkOpenGLState::ScopedglViewport Viewport;
+    vtkOpenGLState::ScopedglEnableDisable Blend;
+    vtkOpenGLState::ScopedglEnableDisable DepthTest;
+    vtkOpenGLState::ScopedglEnableDisable CullFace;
+    vtkOpenGLState::ScopedglEnableDisable Scissor;
+    vtkOpenGLState::ScopedglDepthMask DepthMask;
+    vtkOpenGLState::ScopedglDepthFunc DepthFunc;
+    vtkOpenGLState::ScopedglClearColor ClearColor;
+    vtkOpenGLState::ScopedglBlendFuncSeparate BlendFunc;
+  };
 #endif
+
+  /**
+   * A w x h render target of the mappers' passes: float with `components`
+   * channels, or a float depth texture; nearest filtering, clamped.
+   */
+  static vtkSmartPointer<vtkTextureObject> NewRenderTarget(
+    vtkOpenGLRenderWindow* context, int w, int h, int components, bool depth = false);
 
   /**
    * A shader's source with the shared GLSL pasted in: "//TET::Common" (mesh

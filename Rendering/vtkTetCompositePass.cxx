@@ -1,0 +1,88 @@
+#include "vtkTetCompositePass.h"
+
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
+#include "vtkOpenGLVertexArrayObject.h"
+#include "vtkShaderProgram.h"
+#include "vtkTetPreIntegrationTable.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+vtkStandardNewMacro(vtkTetCompositePass);
+
+//------------------------------------------------------------------------------
+vtkTetCompositePass::vtkTetCompositePass() = default;
+
+vtkTetCompositePass::~vtkTetCompositePass() = default;
+
+//------------------------------------------------------------------------------
+bool vtkTetCompositePass::Prepare(vtkOpenGLRenderWindow* context, const std::string& source)
+{
+  if (this->Quad && this->Context == context && this->Source == source)
+  {
+    return this->Quad->Program != nullptr;
+  }
+  this->ReleaseGraphicsResources(this->Context);
+  this->Context = context;
+  this->Source = source;
+  this->Quad = std::make_unique<vtkOpenGLQuadHelper>(context, nullptr, source.c_str(), "");
+  return this->Quad->Program != nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkTetCompositePass::Render(vtkOpenGLRenderWindow* context, vtkTextureObject* image,
+  vtkTextureObject* maxScalars, int channel, bool maximumIntensity,
+  vtkTetPreIntegrationTable* table)
+{
+  if (!this->Quad || !this->Quad->Program)
+  {
+    return;
+  }
+  vtkOpenGLState* ostate = context->GetState();
+  ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglEnable(GL_BLEND);
+  ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+  vtkShaderProgram* program = this->Quad->Program;
+  context->GetShaderCache()->ReadyShaderProgram(program);
+  this->Quad->VAO->Bind();
+  const bool second = maxScalars != image;
+  image->Activate();
+  if (second)
+  {
+    maxScalars->Activate();
+  }
+  program->SetUniformi("tetAccum", image->GetTextureUnit());
+  program->SetUniformi("tetMaxScalars", maxScalars->GetTextureUnit());
+  program->SetUniformi("tetMaxScalarChannel", channel);
+  program->SetUniformi("tetMaximumIntensity", maximumIntensity ? 1 : 0);
+  table->Activate(program);
+  this->Quad->Render();
+  table->Deactivate();
+  if (second)
+  {
+    maxScalars->Deactivate();
+  }
+  image->Deactivate();
+}
+
+//------------------------------------------------------------------------------
+void vtkTetCompositePass::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->Quad && this->Context && (!window || window == this->Context))
+  {
+    this->Quad->ReleaseGraphicsResources(this->Context);
+  }
+  this->Quad.reset();
+  this->Source.clear();
+  this->Context = nullptr;
+}
+
+//------------------------------------------------------------------------------
+void vtkTetCompositePass::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Ready: " << (this->Quad && this->Quad->Program ? "yes" : "no") << "\n";
+}
