@@ -1108,6 +1108,11 @@ def build_parser():
     p.add_argument("--report-only", action="store_true",
                    help="render nothing: rewrite BENCHMARKS.md and the plots from the "
                         "results.json already in --out")
+    p.add_argument("--interleaved", action="store_true",
+                   help="only frame times, every orbit position drawn by each mapper in "
+                        "turn in one process and window, so that the ratios hold on a "
+                        "machine whose load drifts (writes OUT/INTERLEAVED.md; the CPU "
+                        "mappers are left out)")
     p.add_argument("--worker", help=argparse.SUPPRESS)
     return p
 
@@ -1166,6 +1171,9 @@ def main(argv=None):
     if args.report_only:
         return _report_only(os.path.abspath(args.out), not args.no_plots)
     cfg = _config(args)
+    if args.interleaved:
+        from . import interleave
+        return interleave.main(args, cfg, argv if argv is not None else sys.argv[1:])
     wall0 = time.time()
     out = os.path.abspath(args.out)
     os.makedirs(out, exist_ok=True)

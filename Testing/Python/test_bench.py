@@ -215,3 +215,26 @@ def test_report_only_rewrites_the_tables(quick):
     result = _run_bench(["--out", out, "--report-only", "--no-plots"])
     assert result.returncode == 0, result.stderr
     assert "| size | camera | mapper | status |" in md.read_text()
+
+
+@needs_display
+def test_interleaved_times_every_mapper_in_every_scene(data_dir, temp_dir):
+    """--interleaved: one process and window, each orbit position drawn by
+    every mapper in turn; a row with a frame time per mapper and scene."""
+    out = temp_dir / "bench-interleaved"
+    result = _run_bench(["--interleaved", "--data", data_dir, "--out", out, "--quiet",
+                         "--datasets", "post", "--sizes", "64", "--frames", "2",
+                         "--mappers", "raycast,cellproj,vtk-pt,zsweep"], timeout=300)
+    assert result.returncode == 0, (result.stdout, result.stderr[-3000:])
+    with open(out / "interleaved.json") as f:
+        results = json.load(f)
+    scenes = [(s["dataset"], s["size"], s["camera"]) for s in results["scenes"]]
+    assert scenes == [("post", 64, c) for c in bench.CAMERAS]
+    for s in results["scenes"]:
+        # The CPU mappers are left out (seconds per frame each).
+        assert list(s["mappers"]) == ["raycast", "cellproj", "vtk-pt"]
+        for m in s["mappers"].values():
+            assert len(m["frame_ms"]) == 2 and all(t > 0 for t in m["frame_ms"])
+            assert m["median_ms"] > 0 and m["first_ms"] > 0
+    text = (out / "INTERLEAVED.md").read_text()
+    assert "| raycast |" in text and "x VTK PT" in text
