@@ -56,6 +56,17 @@
  * acyclic meshes; across cavities and for cyclic meshes the order, and so
  * the image, may be locally wrong (see vtkMPVONCVisibilitySort).
  *
+ * Which tets a pixel gets fragments from is the rasterizer's decision, on
+ * vertex positions snapped to its sub-pixel grid (1/256 pixel on llvmpipe);
+ * the segment in each is the fragment shader's, in float.  Within about
+ * that snapping distance of a projected mesh edge the two can disagree: a
+ * tet the ray does cross gets no fragment while its neighbour's fragment
+ * finds an empty segment.  Usually the lost segment is tiny; where the ray
+ * runs nearly in the plane of a face it is not (LOX post, parallel view at
+ * 128x128: one pixel 4/255 dark, gone when the camera turns by 0.01
+ * degrees).  The ray caster decides coverage and exits by the same side
+ * tests and has no such pixels.
+ *
  * Needs OpenGL 3.2 with texture buffers, depth clamping and base-vertex
  * draws (all core).
  */
