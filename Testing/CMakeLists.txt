@@ -30,7 +30,8 @@ endforeach ()
 # Test function names come from the bare file names; the files sit in Cxx/.
 create_test_sourcelist(tetvolume_driver_sources TetVolumeCxxTests.cxx ${tetvolume_test_sources})
 list(TRANSFORM tetvolume_driver_sources REPLACE "^(Test[^/]*\\.cxx)$" "Cxx/\\1")
-add_executable(TetVolumeCxxTests ${tetvolume_driver_sources} Cxx/TetVolumeTestUtilities.cxx)
+add_executable(TetVolumeCxxTests ${tetvolume_driver_sources} Cxx/TetVolumeTestUtilities.cxx
+  Cxx/TetVolumeBadInputCases.cxx)
 target_include_directories(TetVolumeCxxTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Cxx")
 target_link_libraries(TetVolumeCxxTests PRIVATE
   TetVolume::RenderingTetVolume glm::glm

@@ -1,16 +1,14 @@
-// Bad input for vtkGPUCellProjectionMapper (the cases of the ray caster's
-// test, plus mixed cell types and sorts that return cell ids: dropped cells,
-// split cells, a sort that leaves tets out): each case either renders the
+// Bad input for vtkGPUCellProjectionMapper (the cases both mappers share,
+// TetVolumeBadInputCases.cxx, plus mixed cell types and sorts that return
+// cell ids: dropped cells, split cells, a sort that leaves tets out): each
+// case either renders the
 // correct picture (checked against the exact reference) or reports exactly
 // one clear error (or warning) over several frames, and never crashes or
 // leaves the GL in an error state.
 #include "TetVolumeTestUtilities.h"
 
-#include "vtkCallbackCommand.h"
-#include "vtkCamera.h"
 #include "vtkCellCenterDepthSort.h"
 #include "vtkCellType.h"
-#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkDoubleArray.h"
@@ -22,27 +20,20 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
-#include "vtkRenderWindow.h"
-#include "vtkRenderer.h"
-#include "vtkTetBufferTexture.h"
 #include "vtkTetMesh.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVisibilitySort.h"
-#include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
-#include "vtk_glew.h"
 
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
-#include <limits>
 
 namespace
 {
 using tetvolume_test::Copy;
 using tetvolume_test::Counter;
 using tetvolume_test::ExpectCorrect;
-using tetvolume_test::ExpectOneError;
 using tetvolume_test::RenderFrames;
 // A broken sort: returns only the first half of the cells, in id order.
 class HalfSort : public vtkVisibilitySort
@@ -82,129 +73,8 @@ int TestGPUCellProjectionBadInput(int argc, char* argv[])
   vtkSmartPointer<vtkDataSet> post = tetvolume_test::LoadDataset(dir, "post");
   int failures = 0;
 
-  {
-    vtkNew<vtkGPUCellProjectionMapper> mapper;
-    vtkNew<vtkUnstructuredGrid> empty;
-    failures += ExpectOneError("empty grid", RenderFrames(mapper, empty, post), "no points");
-  }
-  {
-    vtkNew<vtkGPUCellProjectionMapper> mapper;
-    vtkNew<vtkUnstructuredGrid> points;
-    points->SetPoints(vtkUnstructuredGrid::SafeDownCast(post)->GetPoints());
-    failures +=
-      ExpectOneError("points without cells", RenderFrames(mapper, points, post), "no cells");
-  }
-  {
-    vtkNew<vtkGPUCellProjectionMapper> mapper;
-    vtkSmartPointer<vtkUnstructuredGrid> bare = Copy(post);
-    while (bare->GetPointData()->GetNumberOfArrays() > 0)
-    {
-      bare->GetPointData()->RemoveArray(0);
-    }
-    failures += ExpectOneError("no scalars", RenderFrames(mapper, bare, post), "no scalars");
-  }
-  {
-    // All tets flat: four coplanar points each.
-    vtkNew<vtkPoints> pts;
-    for (int i = 0; i < 40; ++i)
-    {
-      pts->InsertNextPoint(i % 7, i / 7, 0.0);
-    }
-    vtkNew<vtkUnstructuredGrid> flat;
-    flat->SetPoints(pts);
-    for (vtkIdType i = 0; i + 8 < 40; ++i)
-    {
-      const vtkIdType ids[4] = { i, i + 1, i + 7, i + 8 };
-      flat->InsertNextCell(VTK_TETRA, 4, ids);
-    }
-    vtkNew<vtkDoubleArray> s;
-    s->SetName("s");
-    s->SetNumberOfTuples(40);
-    s->FillValue(1.0);
-    flat->GetPointData()->SetScalars(s);
-    vtkNew<vtkGPUCellProjectionMapper> mapper;
-    failures +=
-      ExpectOneError("all-degenerate mesh", RenderFrames(mapper, flat, post), "non-zero volume");
-  }
-  {
-    // NaN and Inf scalars in part of the mesh: those tets are transparent.
-    vtkSmartPointer<vtkUnstructuredGrid> holes = Copy(post);
-    vtkDataArray* s = holes->GetPointData()->GetScalars();
-    for (vtkIdType i = 0; i < s->GetNumberOfTuples(); i += 7)
-    {
-      s->SetComponent(i, 0, i % 2 ? std::numeric_limits<double>::quiet_NaN()
-                                  : std::numeric_limits<double>::infinity());
-    }
-    vtkNew<vtkGPUCellProjectionMapper> mapper;
-    vtkNew<vtkImageData> image;
-    const Counter c = RenderFrames(mapper, holes, post, image);
-    if (c.Errors)
-    {
-      std::cerr << "FAILED: NaN scalars raised " << c.Errors << " error(s)\n";
-      ++failures;
-    }
-    failures += ExpectCorrect("NaN and Inf scalars", holes, post, image);
-    // ...and the holes really show: the picture is not the intact mesh's.
-    vtkSmartPointer<vtkImageData> intact = tetvolume_test::RenderReference(
-      post, tetvolume_test::MakeProperty(post), tetvolume_test::OBLIQUE, 96, 96);
-    const double psnr = tetvolume_test::CompareImages(image, intact).PSNR;
-    std::cout << "NaN holes vs intact mesh: PSNR " << psnr << " dB\n";
-    if (psnr > 40.0)
-    {
-      std::cerr << "FAILED: the NaN and Inf tets were not left out\n";
-      ++failures;
-    }
-  }
-  {
-    // Inverted tets render as if they were not.
-    vtkSmartPointer<vtkUnstructuredGrid> inverted = Copy(post);
-    vtkNew<vtkUnstructuredGrid> flipped;
-    flipped->SetPoints(inverted->GetPoints());
-    flipped->GetPointData()->ShallowCopy(inverted->GetPointData());
-    vtkNew<vtkIdList> ids;
-    for (vtkIdType c = 0; c < inverted->GetNumberOfCells(); ++c)
-    {
-      inverted->GetCellPoints(c, ids);
-      const vtkIdType f[4] = { ids->GetId(0), ids->GetId(2), ids->GetId(1), ids->GetId(3) };
-      flipped->InsertNextCell(VTK_TETRA, 4, f);
-    }
-    vtkNew<vtkGPUCellProjectionMapper> mapper;
-    vtkNew<vtkImageData> image;
-    RenderFrames(mapper, flipped, post, image);
-    failures += ExpectCorrect("inverted tets", post, post, image);
-  }
-  {
-    // Mixed linear cells: a hexahedral grid with some tets; split exactly.
-    vtkNew<vtkImageData> block;
-    block->SetDimensions(7, 6, 5);
-    block->SetSpacing(0.3, 0.35, 0.4);
-    vtkNew<vtkDoubleArray> s;
-    s->SetName("s");
-    for (vtkIdType i = 0; i < block->GetNumberOfPoints(); ++i)
-    {
-      double p[3];
-      block->GetPoint(i, p);
-      s->InsertNextValue(std::sin(2 * p[0]) + p[1] * p[2]);
-    }
-    block->GetPointData()->SetScalars(s);
-    vtkNew<vtkGPUCellProjectionMapper> mapper;
-    vtkNew<vtkImageData> image;
-    const Counter c = RenderFrames(mapper, block, block, image);
-    if (c.Errors)
-    {
-      std::cerr << "FAILED: hexahedra raised " << c.Errors << " error(s)\n";
-      ++failures;
-    }
-    failures += ExpectCorrect("hexahedra (split into tets)", block, block, image);
-  }
-  {
-    // A mesh too large for the GPU's buffer limit (lowered for the test).
-    vtkTetBufferTexture::SetMaximumTexelsOverride(1000);
-    vtkNew<vtkGPUCellProjectionMapper> mapper;
-    failures += ExpectOneError("mesh beyond the GPU limit", RenderFrames(mapper, post, post),
-      "GL_MAX_TEXTURE_BUFFER_SIZE");
-    vtkTetBufferTexture::SetMaximumTexelsOverride(0);
-  }
+  failures += tetvolume_test::CheckBadInput(
+    dir, [] { return vtkSmartPointer<vtkGPUCellProjectionMapper>::New(); });
   {
     // Mixed cells in one grid: hexahedra, wedges, a separate tet, and a
     // triangle and a vertex (ignored).

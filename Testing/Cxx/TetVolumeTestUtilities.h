@@ -85,6 +85,14 @@ Gallery RenderGallery(
   const std::string& dataDir, const std::function<vtkSmartPointer<vtkTetVolumeMapper>()>& make);
 
 /**
+ * The bad-input cases both mappers handle alike (TetVolumeBadInputCases.cxx):
+ * each renders the correct picture or reports exactly one clear error, with
+ * a fresh mapper from `make` per case.  Returns the number of failures.
+ */
+int CheckBadInput(
+  const std::string& dataDir, const std::function<vtkSmartPointer<vtkTetVolumeMapper>()>& make);
+
+/**
  * A 48-tet mesh whose visibility graph has cycles for an eye at the origin
  * (a pinwheel of annulus sectors coned to two apexes).
  */
