@@ -25,10 +25,8 @@
 #include "vtkNew.h"
 #include "vtkPointDataToCellData.h"
 #include "vtkPointSet.h"
-#include "vtkPolyDataMapper.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkSphereSource.h"
 #include "vtkTetMesh.h"
 #include "vtkTetVolumeReference.h"
 #include "vtkTransform.h"
@@ -104,19 +102,11 @@ vtkSmartPointer<vtkImageData> RenderWithSphere(
   volume->SetMapper(mapper);
   volume->SetProperty(property);
   ren->AddVolume(volume);
-  vtkNew<vtkSphereSource> sphere;
   double b[6];
   data->GetBounds(b);
-  sphere->SetCenter(
-    0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]) + 0.2 * (b[3] - b[2]), 0.5 * (b[4] + b[5]));
-  sphere->SetRadius(0.22 * data->GetLength());
-  sphere->SetThetaResolution(48);
-  sphere->SetPhiResolution(24);
-  vtkNew<vtkPolyDataMapper> sphereMapper;
-  sphereMapper->SetInputConnection(sphere->GetOutputPort());
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(sphereMapper);
-  ren->AddActor(actor);
+  const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]) + 0.2 * (b[3] - b[2]),
+    0.5 * (b[4] + b[5]) };
+  ren->AddActor(tetvolume_test::MakeSphereActor(c, 0.22 * data->GetLength()));
   tetvolume_test::SetCamera(ren->GetActiveCamera(), data, tetvolume_test::OBLIQUE);
   renWin->Render();
   vtkNew<vtkWindowToImageFilter> grab;

@@ -401,6 +401,21 @@ vtkSmartPointer<vtkUnstructuredGrid> MakeCyclicMesh()
 }
 
 //------------------------------------------------------------------------------
+vtkSmartPointer<vtkActor> MakeSphereActor(const double center[3], double radius)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(center[0], center[1], center[2]);
+  sphere->SetRadius(radius);
+  sphere->SetThetaResolution(48);
+  sphere->SetPhiResolution(24);
+  vtkNew<vtkPolyDataMapper> sphereMapper;
+  sphereMapper->SetInputConnection(sphere->GetOutputPort());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(sphereMapper);
+  return actor;
+}
+
+//------------------------------------------------------------------------------
 Gallery RenderGallery(
   const std::string& dataDir, const std::function<vtkSmartPointer<vtkTetVolumeMapper>()>& make)
 {
@@ -444,18 +459,11 @@ Gallery RenderGallery(
   g.Renderers[2]->GetActiveCamera()->Elevation(35);
   g.Renderers[2]->ResetCameraClippingRange();
   {
-    vtkNew<vtkSphereSource> sphere;
     double b[6];
     g.Lox->GetBounds(b);
-    sphere->SetCenter(
-      0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]) + 0.2 * (b[3] - b[2]), 0.5 * (b[4] + b[5]));
-    sphere->SetRadius(0.22 * g.Lox->GetLength());
-    sphere->SetThetaResolution(48);
-    sphere->SetPhiResolution(24);
-    vtkNew<vtkPolyDataMapper> sphereMapper;
-    sphereMapper->SetInputConnection(sphere->GetOutputPort());
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(sphereMapper);
+    const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]) + 0.2 * (b[3] - b[2]),
+      0.5 * (b[4] + b[5]) };
+    vtkSmartPointer<vtkActor> actor = MakeSphereActor(c, 0.22 * g.Lox->GetLength());
     actor->GetProperty()->SetColor(0.85, 0.85, 0.9);
     g.Renderers[4]->AddActor(actor);
   }

@@ -9,6 +9,7 @@
 #include <functional>
 #include <string>
 
+class vtkActor;
 class vtkCamera;
 class vtkDataSet;
 class vtkImageData;
@@ -91,6 +92,23 @@ Gallery RenderGallery(
  */
 int CheckBadInput(
   const std::string& dataDir, const std::function<vtkSmartPointer<vtkTetVolumeMapper>()>& make);
+
+/** An opaque sphere (48 x 24 facets) as an actor, for opaque-geometry scenes. */
+vtkSmartPointer<vtkActor> MakeSphereActor(const double center[3], double radius);
+
+/**
+ * A mapper's life in a scene (TetVolumeLifecycleCases.cxx): two windows,
+ * resizing, removing and re-adding, releasing, a mapper moved between
+ * windows, the camera inside, multisampled windows with opaque geometry;
+ * each step against the exact reference, with mappers from `make`.  `more`
+ * (may be empty) runs the mapper's own steps on window A's mapper midway;
+ * its second argument renders window A and checks it.  Returns the number
+ * of failures.
+ */
+int CheckLifecycle(const std::string& dataDir,
+  const std::function<vtkSmartPointer<vtkTetVolumeMapper>()>& make,
+  const std::function<int(vtkTetVolumeMapper*, const std::function<int(const char*)>&)>& more =
+    nullptr);
 
 /**
  * A 48-tet mesh whose visibility graph has cycles for an eye at the origin
