@@ -51,9 +51,10 @@ void SetMatrix(vtkShaderProgram* program, const char* name, const glm::dmat4& m)
 // The most tets the draws can address: 4 vertex ids per tet (GLint).
 constexpr vtkIdType MaximumDrawnTets = VTK_INT_MAX / 4;
 
-// Tets per draw: their 4 * ChunkTets corners fit 16-bit indices, and one
-// index buffer of that size serves every draw through its base vertex.
-constexpr vtkIdType ChunkTets = 16384;
+// Tets per draw: their 4 * ChunkTets corners fit 16-bit indices (short of
+// 0xFFFF, the fixed primitive-restart index), and one index buffer of that
+// size serves every draw through its base vertex.
+constexpr vtkIdType ChunkTets = 16383;
 
 // The 4 faces of the tets in a chunk as triangles of their corners
 // (vtkTetMesh::FaceVertexIndex: counter-clockwise seen from outside).
@@ -184,8 +185,11 @@ public:
       this->Composite->Prepare(context, self->ComposeShader(vtkTetCompositeFS));
     this->EmptyVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
     this->FaceIndices = vtkSmartPointer<vtkOpenGLIndexBufferObject>::New();
+    // The element buffer binding is the bound VAO's: ours, not the scene's.
+    this->EmptyVAO->Bind();
     const bool indices =
       this->FaceIndices->Upload(ChunkFaceIndices(), vtkOpenGLBufferObject::ElementArrayBuffer);
+    this->EmptyVAO->Release();
     return indices && composite && this->DrawProgram;
   }
 };
@@ -447,6 +451,8 @@ void vtkGPUCellProjectionMapper::RenderVolume(
   gl.FaceIndices->Bind();
   // Faces seen from outside wind counter-clockwise on screen unless the
   // transform mirrors (the projection's own flip of z makes det < 0).
+  GLint cullMode = GL_BACK;
+  glGetIntegerv(GL_CULL_FACE_MODE, &cullMode);
   ostate->vtkglEnable(GL_CULL_FACE);
   ostate->vtkglCullFace(glm::determinant(mvp) < 0.0 ? GL_BACK : GL_FRONT);
   // Faces between the eye and the near plane still rasterize; the fragment
@@ -459,7 +465,8 @@ void vtkGPUCellProjectionMapper::RenderVolume(
       nullptr, static_cast<GLint>(4 * first));
   }
   glDisable(GL_DEPTH_CLAMP);
-  ostate->vtkglCullFace(GL_BACK);
+  ostate->vtkglDisable(GL_CULL_FACE);
+  ostate->vtkglCullFace(static_cast<unsigned int>(cullMode));
   gl.FaceIndices->Release();
   gl.EmptyVAO->Release();
   gl.Order->Deactivate();

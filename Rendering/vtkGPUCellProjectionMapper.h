@@ -9,7 +9,7 @@
  * mapper's vtkTetMesh) and uploads only that order, 4 bytes per tet, into a
  * buffer texture; nothing is uploaded when the order did not change.  The
  * tets are drawn as their four faces over four vertices per tet, indexed
- * (one fixed 16-bit index buffer of 16384 tets' faces, 384 KiB, drawn with
+ * (one fixed 16-bit index buffer of 16383 tets' faces, 384 KiB, drawn with
  * a base vertex per chunk), so the vertex cache runs the vertex shader once
  * per corner, not once per face corner.  The vertex shader pulls the tet
  * (gl_VertexID -> order -> vertices -> points and scalars) and the
@@ -32,7 +32,11 @@
  *   which turns all its faces round, so its back faces are drawn instead:
  *   a camera inside the mesh needs no extra pass and no search on the CPU.
  *   A mirroring volume matrix turns the winding round too (culled by the
- *   sign of the transform's determinant).
+ *   sign of the transform's determinant).  Faces whose plane passes through
+ *   the eye (to a relative 1e-5) project to a line, which snapping could
+ *   widen into a sliver over pixels the tet's other faces cover: their
+ *   fragments are dropped (by gl_PrimitiveID), so an eye exactly on a
+ *   face, edge or vertex counts nothing twice.
  * - Opaque geometry (the scene's depth, captured by vtkTetOpaqueDepth, so
  *   multisampled windows work): segments end at its depth.
  * - Composite and maximum intensity blending (GL_MAX of the segments' end

@@ -184,18 +184,20 @@ public:
     this->Query = 0;
     this->Width = this->Height = 0;
     this->Context = nullptr;
+    this->Ready = false;
   }
 
   std::string Variant;
+  bool Ready = false; // the programs built
 
   // Programs depend on the context and on the buffers' layout; the sources
   // are composed only when one of them changed, not every frame.
-  void Prepare(vtkOpenGLRenderWindow* context, vtkGPUTetraRayCastMapper* self)
+  bool Prepare(vtkOpenGLRenderWindow* context, vtkGPUTetraRayCastMapper* self)
   {
     const std::string variant = self->GetShaderVariant();
     if (this->Context == context && this->WalkQuad[0] && variant == this->Variant)
     {
-      return;
+      return this->Ready;
     }
     this->Release();
     this->Context = context;
@@ -208,9 +210,12 @@ public:
       this->WalkQuad[fromEye] =
         std::make_unique<vtkOpenGLQuadHelper>(context, nullptr, walk.c_str(), "");
     }
-    this->Composite->Prepare(context, self->ComposeShader(vtkTetCompositeFS));
+    const bool composite =
+      this->Composite->Prepare(context, self->ComposeShader(vtkTetCompositeFS));
     this->EmptyVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
     glGenQueries(1, &this->Query);
+    this->Ready = composite && this->WalkQuad[0]->Program && this->WalkQuad[1]->Program;
+    return this->Ready;
   }
 };
 
@@ -247,7 +252,11 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
 {
   Internals& gl = *this->Impl;
   vtkOpenGLClearErrorMacro();
-  gl.Prepare(context, this);
+  if (!gl.Prepare(context, this))
+  {
+    vtkErrorMacro("Could not build the ray caster's walk or composite shaders.");
+    return;
+  }
   vtkOpenGLState* ostate = context->GetState();
 
   int width, height, originX, originY;

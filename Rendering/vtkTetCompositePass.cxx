@@ -21,9 +21,10 @@ vtkTetCompositePass::~vtkTetCompositePass() = default;
 //------------------------------------------------------------------------------
 bool vtkTetCompositePass::Prepare(vtkOpenGLRenderWindow* context, const std::string& source)
 {
-  if (this->Quad && this->Context == context && this->Source == source)
+  // A program the window released is built again.
+  if (this->Quad && this->Quad->Program && this->Context == context && this->Source == source)
   {
-    return this->Quad->Program != nullptr;
+    return true;
   }
   this->ReleaseGraphicsResources(this->Context);
   this->Context = context;
@@ -43,6 +44,7 @@ void vtkTetCompositePass::Render(vtkOpenGLRenderWindow* context, vtkTextureObjec
   }
   vtkOpenGLState* ostate = context->GetState();
   ostate->vtkglDisable(GL_DEPTH_TEST);
+  ostate->vtkglDisable(GL_CULL_FACE);
   ostate->vtkglEnable(GL_BLEND);
   ostate->vtkglBlendFuncSeparate(GL_ONE, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
   vtkShaderProgram* program = this->Quad->Program;
@@ -84,5 +86,7 @@ void vtkTetCompositePass::ReleaseGraphicsResources(vtkWindow* window)
 void vtkTetCompositePass::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Context: " << this->Context.Get() << "\n";
+  os << indent << "Source: " << this->Source.size() << " characters\n";
   os << indent << "Ready: " << (this->Quad && this->Quad->Program ? "yes" : "no") << "\n";
 }

@@ -42,6 +42,8 @@ public:
    * colour comes from the scalar in channel `channel` of `maxScalars`
    * (-3e38 where the ray met none).  The table is bound even when unused:
    * samplers of different types left on one unit make the draw fail.
+   * Leaves depth testing and face culling off and blending on, with
+   * ONE / ONE_MINUS_SRC_ALPHA: the caller restores the scene's state.
    */
   void Render(vtkOpenGLRenderWindow* context, vtkTextureObject* image,
     vtkTextureObject* maxScalars, int channel, bool maximumIntensity,

@@ -14,10 +14,16 @@ flat in vec3 tetG2;
 flat in vec3 tetG3;
 flat in vec4 tetS;  // the scalars at the four vertices
 flat in int tetInterval; // the TF interval of the smallest
+flat in int tetEdgeOn;   // bit f: the tet's triangle f is a face seen edge-on
 //VTK::Output::Dec
 
 void main()
 {
+  // A face seen edge-on: its pixels belong to the tet's other faces.
+  if (((tetEdgeOn >> (gl_PrimitiveID % 4)) & 1) != 0)
+  {
+    discard;
+  }
   vec3 rayO;
   vec3 rayD;
   vec2 rayW;

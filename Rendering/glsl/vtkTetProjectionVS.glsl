@@ -5,9 +5,13 @@
 // Vertex k is corner k % 4 of the tet in slot k / 4 of the back-to-front
 // order.  A tet that no face is seen of from outside holds the eye (or has
 // it on its boundary): it swaps two corners, which turns every face round,
-// so its back faces are drawn instead.  The fragment shader gets the tet as
-// flat values: a vertex, the gradients of three barycentric coordinates,
-// the four scalars and the TF interval of the smallest.
+// so its back faces are drawn instead.  Faces whose plane passes through the
+// eye (to a relative 1e-5) project to a line, which the rasterizer's
+// snapping can widen into a sliver of either winding over a pixel the tet's
+// other faces already cover: the fragment shader drops them (tetEdgeOn).
+// The fragment shader gets the tet as flat values: a vertex, the gradients
+// of three barycentric coordinates, the four scalars, the TF interval of the
+// smallest, and which of its triangles are such faces.
 //TET::Common
 //TET::PreIntegration
 uniform isamplerBuffer tetOrder;    // tet ids, back to front
@@ -20,6 +24,7 @@ flat out vec3 tetG2;
 flat out vec3 tetG3;
 flat out vec4 tetS;
 flat out int tetInterval;
+flat out int tetEdgeOn; // bit f: triangle f of the tet (gl_PrimitiveID % 4) seen edge-on
 
 void main()
 {
@@ -51,9 +56,12 @@ void main()
   vec3 toEye = tetEye.xyz - tetEye.w * p0;
   vec4 inward = vec4(0.0, dot(g1, toEye), dot(g2, toEye), dot(g3, toEye));
   inward.x = tetEye.w - inward.y - inward.z - inward.w;
-  // Rounding tolerance: the eye on a face's plane counts as inside it.
-  float scale = length(toEye) * (length(g1) + length(g2) + length(g3));
-  bool eyeInside = all(greaterThanEqual(inward, vec4(-1.0e-5 * scale)));
+  // Rounding tolerance: the eye within a relative 1e-5 of a face's plane is
+  // on it (inside it, and the face seen edge-on).
+  vec4 tolerance = 1.0e-5 * length(toEye) *
+    vec4(length(g1 + g2 + g3), length(g1), length(g2), length(g3));
+  bool eyeInside = all(greaterThanEqual(inward, -tolerance));
+  bvec4 edgeOn = lessThanEqual(abs(inward), tolerance);
 
   bool missing = !(max(max(s.x, s.y), max(s.z, s.w)) < tetMissingScalar);
   if (missing || !(det > 0.0))
@@ -63,6 +71,7 @@ void main()
     tetG1 = tetG2 = tetG3 = vec3(0.0);
     tetS = vec4(0.0);
     tetInterval = 0;
+    tetEdgeOn = 0;
     return;
   }
   tetP0 = p0;
@@ -75,6 +84,10 @@ void main()
 #else
   tetInterval = tetFindInterval(min(min(s.x, s.y), min(s.z, s.w)));
 #endif
+  // Triangle f is the face opposite vertex f, but for the eye's tet, whose
+  // corners 2 and 3 swap, triangles 2 and 3 are the faces opposite 3 and 2.
+  edgeOn = eyeInside ? edgeOn.xywz : edgeOn;
+  tetEdgeOn = (edgeOn.x ? 1 : 0) | (edgeOn.y ? 2 : 0) | (edgeOn.z ? 4 : 0) | (edgeOn.w ? 8 : 0);
   int k = eyeInside && corner >= 2 ? 5 - corner : corner;
   vec3 p = k == 0 ? p0 : (k == 1 ? p1 : (k == 2 ? p2 : p3));
   gl_Position = tetMVP * vec4(p, 1.0);
