@@ -1,10 +1,9 @@
 // Bad input for vtkGPUCellProjectionMapper (the cases both mappers share,
 // TetVolumeBadInputCases.cxx, plus mixed cell types and sorts that return
 // cell ids: dropped cells, split cells, a sort that leaves tets out): each
-// case either renders the
-// correct picture (checked against the exact reference) or reports exactly
-// one clear error (or warning) over several frames, and never crashes or
-// leaves the GL in an error state.
+// case either renders the correct picture (checked against the exact
+// reference) or reports exactly one clear error (or warning) over several
+// frames, and never crashes or leaves the GL in an error state.
 #include "TetVolumeTestUtilities.h"
 
 #include "vtkCellCenterDepthSort.h"
@@ -148,18 +147,7 @@ int TestGPUCellProjectionBadInput(int argc, char* argv[])
   {
     // Hexahedra again, ordered by vtkCellCenterDepthSort: its cell ids are
     // cells of the split grid, mapped to tets.
-    vtkNew<vtkImageData> block;
-    block->SetDimensions(7, 6, 5);
-    block->SetSpacing(0.3, 0.35, 0.4);
-    vtkNew<vtkDoubleArray> s;
-    s->SetName("s");
-    for (vtkIdType i = 0; i < block->GetNumberOfPoints(); ++i)
-    {
-      double p[3];
-      block->GetPoint(i, p);
-      s->InsertNextValue(std::sin(2 * p[0]) + p[1] * p[2]);
-    }
-    block->GetPointData()->SetScalars(s);
+    vtkSmartPointer<vtkImageData> block = tetvolume_test::MakeHexahedralBlock();
     vtkNew<vtkGPUCellProjectionMapper> mapper;
     vtkNew<vtkCellCenterDepthSort> sort;
     mapper->SetVisibilitySort(sort);

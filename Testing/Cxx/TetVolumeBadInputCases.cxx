@@ -122,18 +122,7 @@ int CheckBadInput(
   }
   {
     // Mixed linear cells: a hexahedral grid with some tets; split exactly.
-    vtkNew<vtkImageData> block;
-    block->SetDimensions(7, 6, 5);
-    block->SetSpacing(0.3, 0.35, 0.4);
-    vtkNew<vtkDoubleArray> s;
-    s->SetName("s");
-    for (vtkIdType i = 0; i < block->GetNumberOfPoints(); ++i)
-    {
-      double p[3];
-      block->GetPoint(i, p);
-      s->InsertNextValue(std::sin(2 * p[0]) + p[1] * p[2]);
-    }
-    block->GetPointData()->SetScalars(s);
+    vtkSmartPointer<vtkImageData> block = tetvolume_test::MakeHexahedralBlock();
     vtkSmartPointer<vtkTetVolumeMapper> mapper = make();
     vtkNew<vtkImageData> image;
     const Counter c = RenderFrames(mapper, block, block, image);

@@ -9,6 +9,7 @@
 #include "vtkPoints.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataSetTriangleFilter.h"
+#include "vtkDoubleArray.h"
 #include "vtkImageData.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkMultiBlockPLOT3DReader.h"
@@ -398,6 +399,24 @@ vtkSmartPointer<vtkUnstructuredGrid> MakeCyclicMesh()
     }
   }
   return grid;
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkImageData> MakeHexahedralBlock()
+{
+  auto block = vtkSmartPointer<vtkImageData>::New();
+  block->SetDimensions(7, 6, 5);
+  block->SetSpacing(0.3, 0.35, 0.4);
+  vtkNew<vtkDoubleArray> s;
+  s->SetName("s");
+  for (vtkIdType i = 0; i < block->GetNumberOfPoints(); ++i)
+  {
+    double p[3];
+    block->GetPoint(i, p);
+    s->InsertNextValue(std::sin(2 * p[0]) + p[1] * p[2]);
+  }
+  block->GetPointData()->SetScalars(s);
+  return block;
 }
 
 //------------------------------------------------------------------------------

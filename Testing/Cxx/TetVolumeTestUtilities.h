@@ -93,6 +93,12 @@ Gallery RenderGallery(
 int CheckBadInput(
   const std::string& dataDir, const std::function<vtkSmartPointer<vtkTetVolumeMapper>()>& make);
 
+/**
+ * A 7 x 6 x 5 point image (hexahedral cells, spacing 0.3, 0.35, 0.4) with
+ * the point scalar "s" = sin(2x) + yz: non-tetrahedral cells to split.
+ */
+vtkSmartPointer<vtkImageData> MakeHexahedralBlock();
+
 /** An opaque sphere (48 x 24 facets) as an actor, for opaque-geometry scenes. */
 vtkSmartPointer<vtkActor> MakeSphereActor(const double center[3], double radius);
 
