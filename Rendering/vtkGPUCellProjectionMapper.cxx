@@ -451,8 +451,6 @@ void vtkGPUCellProjectionMapper::RenderVolume(
   gl.FaceIndices->Bind();
   // Faces seen from outside wind counter-clockwise on screen unless the
   // transform mirrors (the projection's own flip of z makes det < 0).
-  GLint cullMode = GL_BACK;
-  glGetIntegerv(GL_CULL_FACE_MODE, &cullMode);
   ostate->vtkglEnable(GL_CULL_FACE);
   ostate->vtkglCullFace(glm::determinant(mvp) < 0.0 ? GL_BACK : GL_FRONT);
   // Faces between the eye and the near plane still rasterize; the fragment
@@ -465,8 +463,6 @@ void vtkGPUCellProjectionMapper::RenderVolume(
       nullptr, static_cast<GLint>(4 * first));
   }
   glDisable(GL_DEPTH_CLAMP);
-  ostate->vtkglDisable(GL_CULL_FACE);
-  ostate->vtkglCullFace(static_cast<unsigned int>(cullMode));
   gl.FaceIndices->Release();
   gl.EmptyVAO->Release();
   gl.Order->Deactivate();

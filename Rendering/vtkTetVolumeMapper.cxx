@@ -117,7 +117,9 @@ vtkTetVolumeMapper::Frames vtkTetVolumeMapper::ComputeFrames(
 
 //------------------------------------------------------------------------------
 vtkTetVolumeMapper::ScopedGLState::ScopedGLState(vtkOpenGLState* state)
-  : Viewport(state)
+  : State(state)
+  , CullFaceMode(GL_BACK)
+  , Viewport(state)
   , Blend(state, GL_BLEND)
   , DepthTest(state, GL_DEPTH_TEST)
   , CullFace(state, GL_CULL_FACE)
@@ -127,6 +129,12 @@ vtkTetVolumeMapper::ScopedGLState::ScopedGLState(vtkOpenGLState* state)
   , ClearColor(state)
   , BlendFunc(state)
 {
+  glGetIntegerv(GL_CULL_FACE_MODE, &this->CullFaceMode);
+}
+
+vtkTetVolumeMapper::ScopedGLState::~ScopedGLState()
+{
+  this->State->vtkglCullFace(static_cast<unsigned int>(this->CullFaceMode));
 }
 
 //------------------------------------------------------------------------------

@@ -184,8 +184,13 @@ protected:
   {
   public:
     explicit ScopedGLState(vtkOpenGLState* state);
+    ~ScopedGLState();
+    ScopedGLState(const ScopedGLState&) = delete;
+    ScopedGLState& operator=(const ScopedGLState&) = delete;
 
   private:
+    vtkOpenGLState* State;
+    int CullFaceMode; // vtkOpenGLState has no scoped cull face mode
     vtkOpenGLState::ScopedglViewport Viewport;
     vtkOpenGLState::ScopedglEnableDisable Blend;
     vtkOpenGLState::ScopedglEnableDisable DepthTest;

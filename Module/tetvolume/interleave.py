@@ -25,14 +25,6 @@ def _cpu_seconds():
     return r.ru_utime + r.ru_stime
 
 
-def _median(values):
-    s = sorted(values)
-    n = len(s)
-    if not n:
-        return None
-    return s[n // 2] if n % 2 else 0.5 * (s[n // 2 - 1] + s[n // 2])
-
-
 def run_scene(tv, data, prop, win, ren, mappers, camera, frames, log):
     """One dataset, size and camera: {mapper: {first_ms, frame_ms, cpu_ms}}."""
     from vtkmodules.vtkRenderingCore import vtkVolume
@@ -79,7 +71,8 @@ def run_scene(tv, data, prop, win, ren, mappers, camera, frames, log):
             e["mapper"].ReleaseGraphicsResources(win)
     return OrderedDict(
         (name, dict(first_ms=e.get("first_ms"), frame_ms=e["frame_ms"],
-                    median_ms=_median(e["frame_ms"]), cpu_median_ms=_median(e["cpu_ms"])))
+                    median_ms=bench.summarize(e["frame_ms"])["median"],
+                    cpu_median_ms=bench.summarize(e["cpu_ms"])["median"]))
         for name, e in entries.items())
 
 
@@ -92,10 +85,10 @@ def report(results):
              "- %d orbit frames per scene; each orbit position is drawn by every mapper in "
              "turn, in one process and one window (see tetvolume/interleave.py), so the "
              "ratios compare the mappers under the same load." % results["frames"], "",
-             "Median wall-clock frame time (Render() + WaitForCompletion()); in brackets, "
-             "speed relative to vtkProjectedTetrahedraMapper with its default sort in the "
-             "same frames (>1 = faster); then the median CPU time of the process per frame "
-             "(all threads).", ""]
+             "frame ms: median wall-clock frame time (Render() + WaitForCompletion()); "
+             "x VTK PT: speed relative to vtkProjectedTetrahedraMapper with its default sort "
+             "in the same frames (>1 = faster); CPU ms: median CPU time of the process per "
+             "frame (all threads).", ""]
     for scene in results["scenes"]:
         lines.append("## %s, %dx%d, %s camera" % (scene["dataset"], scene["size"],
                                                   scene["size"], scene["camera"]))
