@@ -69,6 +69,7 @@ public:
   std::unique_ptr<vtkOpenGLQuadHelper> WalkQuad[2];
   vtkNew<vtkTetCompositePass> Composite;
   unsigned int Query = 0;
+  float GrowPixels = 1.0f; // the entry faces' growth, see vtkTetRayCastEntryVS
 
   vtkSmartPointer<vtkTextureObject> NewTexture(int comps, bool depth)
   {
@@ -214,6 +215,9 @@ public:
       this->Composite->Prepare(context, self->ComposeShader(vtkTetCompositeFS));
     this->EmptyVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
     glGenQueries(1, &this->Query);
+    GLint subpixelBits = 4; // the least GL allows
+    glGetIntegerv(GL_SUBPIXEL_BITS, &subpixelBits);
+    this->GrowPixels = 16.0f / static_cast<float>(1 << std::min(std::max(subpixelBits, 4), 12));
     this->Ready = composite && this->WalkQuad[0]->Program && this->WalkQuad[1]->Program;
     return this->Ready;
   }
@@ -317,6 +321,14 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     depthOrigin = tmin - 1e-3 * (1.0 - tmin);
   }
   const double depthScale = 1.0 / (1.0 - depthOrigin);
+  // The eye in the mesh frame, homogeneous: the clip-space point (0, 0, -1,
+  // 0) is the eye for a perspective projection (w > 0 after it) and the
+  // direction toward the viewer for a parallel one (w = 0).
+  const glm::dvec4 eyeMesh = invMVP * glm::dvec4(0.0, 0.0, -1.0, 0.0);
+  const double eyeNorm = glm::length(eyeMesh);
+  const float eyeHomogeneous[4] = { static_cast<float>(eyeMesh.x / eyeNorm),
+    static_cast<float>(eyeMesh.y / eyeNorm), static_cast<float>(eyeMesh.z / eyeNorm),
+    static_cast<float>(parallel ? 0.0 : eyeMesh.w / eyeNorm) };
   const vtkIdType numTets = this->Mesh->GetNumberOfTets();
   const int maxSteps = this->MaximumStepsPerRay > 0
     ? this->MaximumStepsPerRay
@@ -434,6 +446,8 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     gl.EntryProgram->SetUniformi("tetState", gl.State[cur]->GetTextureUnit());
     gl.EntryProgram->SetUniformi("tetOpaqueDepth", gl.OpaqueDepth->GetTextureUnit());
     SetMatrix(gl.EntryProgram, "tetEntryMVP", mvp);
+    gl.EntryProgram->SetUniform4f("tetEntryEye", eyeHomogeneous);
+    gl.EntryProgram->SetUniformf("tetGrowPixels", gl.GrowPixels);
     SetMatrix(gl.EntryProgram, "tetInvMVP", invMVP);
     const float viewport[2] = { static_cast<float>(width), static_cast<float>(height) };
     gl.EntryProgram->SetUniform2f("tetViewportSize", viewport);
