@@ -86,6 +86,8 @@ public:
     this->ReleaseTargets();
     this->Width = w;
     this->Height = h;
+    this->Entry = this->NewTexture(4, false);
+    this->EntryDepth = this->NewTexture(1, true);
     for (int i = 0; i < 2; ++i)
     {
       this->Accum[i] = this->NewTexture(4, false);
@@ -96,6 +98,8 @@ public:
       this->WalkFBO[i]->Bind();
       this->WalkFBO[i]->AddColorAttachment(0, this->Accum[i]);
       this->WalkFBO[i]->AddColorAttachment(1, this->State[i]);
+      // Read-only: the walk runs only where the entry pass found a face.
+      this->WalkFBO[i]->AddDepthAttachment(this->EntryDepth);
       this->WalkFBO[i]->ActivateDrawBuffers(2);
       const bool ok = this->WalkFBO[i]->CheckFrameBufferStatus(GL_FRAMEBUFFER);
       this->Context->GetState()->PopFramebufferBindings();
@@ -104,8 +108,6 @@ public:
         return false;
       }
     }
-    this->Entry = this->NewTexture(4, false);
-    this->EntryDepth = this->NewTexture(1, true);
     this->EntryFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
     this->EntryFBO->SetContext(this->Context);
     this->Context->GetState()->PushFramebufferBindings();
@@ -358,9 +360,35 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     vtkOpenGLQuadHelper& quad = *gl.WalkQuad[fromEye ? 1 : 0];
     vtkShaderProgram* walk = quad.Program;
     const int next = 1 - cur;
+    if (!fromEye)
+    {
+      // Rays without an entry face keep their state: copied, and the walk
+      // runs only where the entry pass left a depth below 1 (the quad at
+      // depth 1, GL_GREATER), so the rasterizer's early depth test skips
+      // the shader for every other pixel.
+      gl.WalkFBO[cur]->Bind(GL_READ_FRAMEBUFFER);
+      gl.WalkFBO[next]->Bind(GL_DRAW_FRAMEBUFFER);
+      for (int i = 0; i < 2; ++i)
+      {
+        gl.WalkFBO[cur]->ActivateReadBuffer(i);
+        gl.WalkFBO[next]->ActivateDrawBuffer(i);
+        ostate->vtkglBlitFramebuffer(
+          0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+      }
+    }
     gl.WalkFBO[next]->Bind();
     gl.WalkFBO[next]->ActivateDrawBuffers(2);
-    ostate->vtkglDisable(GL_DEPTH_TEST);
+    if (fromEye)
+    {
+      ostate->vtkglDisable(GL_DEPTH_TEST);
+    }
+    else
+    {
+      ostate->vtkglEnable(GL_DEPTH_TEST);
+      ostate->vtkglDepthFunc(GL_GREATER);
+      ostate->vtkglDepthMask(GL_FALSE);
+      glDepthRange(1.0, 1.0);
+    }
     context->GetShaderCache()->ReadyShaderProgram(walk);
     quad.VAO->Bind();
     this->Buffers->Activate(walk);
@@ -387,6 +415,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     walk->SetUniformf("tetOpacityThreshold", static_cast<float>(this->OpacityThreshold));
     walk->SetUniformf("tetPeelTolerance", 2e-5f);
     quad.Render();
+    glDepthRange(0.0, 1.0);
     gl.Accum[cur]->Deactivate();
     gl.State[cur]->Deactivate();
     gl.Entry->Deactivate();

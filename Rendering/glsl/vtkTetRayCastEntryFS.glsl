@@ -54,6 +54,7 @@ void main()
     discard;
   }
   float depth = clamp((t - tetDepthOrigin) * tetDepthScale, 0.0, 1.0);
-  gl_FragDepth = strict ? 0.5 * depth : 0.5 + 0.5 * depth;
+  // Below 1 always: the walk runs where the depth is below the cleared 1.
+  gl_FragDepth = strict ? 0.5 * depth : min(0.5 + 0.5 * depth, 0.99999994);
   gl_FragData[0] = vec4(float(tetFace) + 1.0, t, 0.0, 1.0);
 }
