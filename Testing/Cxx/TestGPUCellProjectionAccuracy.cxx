@@ -40,53 +40,6 @@
 
 namespace
 {
-// A volume with a given camera and data-to-world matrix, RGB; and the
-// exact reference of the same.
-vtkSmartPointer<vtkImageData> RenderCustom(vtkUnstructuredGridVolumeMapper* mapper,
-  vtkDataSet* data, vtkVolumeProperty* property, int size, vtkCamera* camera, vtkMatrix4x4* matrix)
-{
-  vtkNew<vtkRenderWindow> renWin;
-  renWin->SetMultiSamples(0);
-  renWin->SetOffScreenRendering(1);
-  renWin->SetSize(size, size);
-  vtkNew<vtkRenderer> ren;
-  renWin->AddRenderer(ren);
-  mapper->SetInputDataObject(data);
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  volume->SetProperty(property);
-  volume->SetUserMatrix(matrix);
-  ren->AddVolume(volume);
-  ren->GetActiveCamera()->DeepCopy(camera);
-  renWin->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(renWin);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(grab->GetOutput());
-  return image;
-}
-
-vtkSmartPointer<vtkImageData> ReferenceCustom(
-  vtkDataSet* data, vtkVolumeProperty* property, int size, vtkCamera* camera, vtkMatrix4x4* matrix)
-{
-  vtkNew<vtkTetVolumeReference> reference;
-  reference->SetInputData(data);
-  reference->SetProperty(property);
-  reference->SetCamera(camera);
-  reference->SetVolumeMatrix(matrix);
-  reference->SetSize(size, size);
-  auto rgb = vtkSmartPointer<vtkImageData>::New();
-  if (reference->Render())
-  {
-    const double black[3] = { 0, 0, 0 };
-    vtkTetVolumeReference::CompositeOverBackground(reference->GetOutput(), black, rgb);
-  }
-  return rgb;
-}
-
 // A volume cut by an opaque sphere, RGB.
 vtkSmartPointer<vtkImageData> RenderWithSphere(
   vtkUnstructuredGridVolumeMapper* mapper, vtkDataSet* data, vtkVolumeProperty* property, int size)
@@ -337,46 +290,15 @@ int TestGPUCellProjectionAccuracy(int argc, char* argv[])
     const double dist = camera->GetDistance();
     camera->SetClippingRange(dist, dist + 0.6 * data->GetLength());
     vtkNew<vtkGPUCellProjectionMapper> mapper;
-    vtkSmartPointer<vtkImageData> gpu = RenderCustom(mapper, data, property, size, camera, nullptr);
-    vtkSmartPointer<vtkImageData> ref = ReferenceCustom(data, property, size, camera, nullptr);
+    vtkSmartPointer<vtkImageData> gpu = tetvolume_test::RenderWithCamera(mapper, data, property, size, camera, nullptr);
+    vtkSmartPointer<vtkImageData> ref = tetvolume_test::RenderReferenceWithCamera(data, property, size, camera, nullptr);
     failures += Report("bluntfin parallel near plane cutting", gpu, ref, 45.0, 32.0, tmp, writeAll);
   }
+  for (const tetvolume_test::RenderedScene& scene : tetvolume_test::RenderTransformedVolumes(
+         dir, size, [] { return vtkSmartPointer<vtkGPUCellProjectionMapper>::New(); }))
   {
-    // A rotated, non-uniformly scaled volume; and mirrored, which turns the
-    // faces' winding on screen round (the mapper culls by it), with the eye
-    // inside the coarse post.vtk, where the eye's tet, which shows its back
-    // faces, is large.
-    for (const double mirror : { 1.0, -1.0 })
-    {
-      vtkSmartPointer<vtkDataSet> data =
-        tetvolume_test::LoadDataset(dir, mirror > 0 ? "lox" : "post");
-      vtkSmartPointer<vtkVolumeProperty> property = tetvolume_test::MakeProperty(data);
-      double c[3];
-      data->GetCenter(c);
-      vtkNew<vtkTransform> transform;
-      transform->Translate(c);
-      transform->RotateWXYZ(35, 0.3, -1.0, 0.4);
-      transform->Scale(mirror * 1.3, 0.7, 1.1);
-      transform->Translate(-c[0], -c[1], -c[2]);
-      vtkNew<vtkCamera> camera;
-      if (mirror > 0)
-      {
-        tetvolume_test::SetCamera(camera, data, tetvolume_test::OBLIQUE);
-        const double dist = camera->GetDistance();
-        camera->SetClippingRange(0.3 * dist, dist + data->GetLength());
-      }
-      else
-      {
-        tetvolume_test::SetCamera(camera, data, tetvolume_test::CLOSE_UP);
-      }
-      vtkNew<vtkGPUCellProjectionMapper> mapper;
-      vtkSmartPointer<vtkImageData> gpu =
-        RenderCustom(mapper, data, property, size, camera, transform->GetMatrix());
-      vtkSmartPointer<vtkImageData> ref =
-        ReferenceCustom(data, property, size, camera, transform->GetMatrix());
-      failures += Report(mirror > 0 ? "lox transformed volume" : "post mirrored volume, eye inside",
-        gpu, ref, 45.0, 32.0, tmp, writeAll);
-    }
+    failures +=
+      Report(scene.Name.c_str(), scene.Rendered, scene.Reference, 45.0, 32.0, tmp, writeAll);
   }
   for (const char* name : { "lox", "bluntfin" })
   {
@@ -391,8 +313,8 @@ int TestGPUCellProjectionAccuracy(int argc, char* argv[])
     data->GetPoint(data->FindPoint(eye), eye);
     camera->SetPosition(eye);
     vtkNew<vtkGPUCellProjectionMapper> mapper;
-    vtkSmartPointer<vtkImageData> gpu = RenderCustom(mapper, data, property, size, camera, nullptr);
-    vtkSmartPointer<vtkImageData> ref = ReferenceCustom(data, property, size, camera, nullptr);
+    vtkSmartPointer<vtkImageData> gpu = tetvolume_test::RenderWithCamera(mapper, data, property, size, camera, nullptr);
+    vtkSmartPointer<vtkImageData> ref = tetvolume_test::RenderReferenceWithCamera(data, property, size, camera, nullptr);
     const std::string what = std::string(name) + " eye on a vertex";
     failures += Report(what.c_str(), gpu, ref, 45.0, 32.0, tmp, writeAll);
   }

@@ -7,7 +7,8 @@
 // post's parallel view at 512x512, where a ray missing a silhouette edge by
 // a rounding error got in through the relaxed entry test (21/255), and
 // SPX's at 400x400, where the entry pass's grown triangle of a needle-thin
-// boundary face did not cover the pixel its ray enters (7/255 dark).
+// boundary face did not cover the pixel its ray enters (7/255 dark).  And
+// transformed volumes, mirrored too (shared with the cell projection's test).
 #include "TetVolumeTestUtilities.h"
 
 #include "vtkDataSet.h"
@@ -16,6 +17,7 @@
 #include "vtkNew.h"
 #include "vtkVolumeProperty.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -52,6 +54,19 @@ int TestGPUTetraRayCastAccuracy(int argc, char* argv[])
   scenes.push_back({ "lox", tetvolume_test::PARALLEL, 512 });
   scenes.push_back({ "spx", tetvolume_test::PARALLEL, 400 });
   int failures = 0;
+  auto report = [&](std::string name, vtkImageData* gpu, vtkImageData* ref, const char* more) {
+    const tetvolume_test::ImageError e = tetvolume_test::CompareImages(gpu, ref);
+    const bool ok = e.PSNR >= 50.0 && e.MaxError <= 2.0;
+    std::cout << name << ": PSNR " << e.PSNR << " dB, max error " << e.MaxError << "/255" << more
+              << (ok ? "" : "  FAILED") << "\n";
+    if (!ok)
+    {
+      ++failures;
+      std::replace(name.begin(), name.end(), ' ', '-');
+      tetvolume_test::WritePNG(gpu, tmp + "/accuracy-" + name + "-gpu.png");
+      tetvolume_test::WritePNG(ref, tmp + "/accuracy-" + name + "-ref.png");
+    }
+  };
   std::string loaded;
   vtkSmartPointer<vtkDataSet> data;
   vtkSmartPointer<vtkVolumeProperty> property;
@@ -69,20 +84,22 @@ int TestGPUTetraRayCastAccuracy(int argc, char* argv[])
       mapper, data, property, scene.Camera, scene.Size, scene.Size);
     vtkSmartPointer<vtkImageData> ref =
       tetvolume_test::RenderReference(data, property, scene.Camera, scene.Size, scene.Size);
-    const tetvolume_test::ImageError e = tetvolume_test::CompareImages(gpu, ref);
-    const bool ok = e.PSNR >= 50.0 && e.MaxError <= 2.0;
-    std::cout << scene.Name << " " << cameraNames[scene.Camera] << " " << scene.Size
-              << ": PSNR " << e.PSNR << " dB, max error " << e.MaxError << "/255, passes "
-              << mapper->GetLastPasses() << ", tets visited " << mapper->GetLastTetsVisited()
-              << (ok ? "" : "  FAILED") << "\n";
-    if (!ok)
-    {
-      ++failures;
-      const std::string base = tmp + "/accuracy-" + scene.Name + "-" +
-        cameraNames[scene.Camera] + "-" + std::to_string(scene.Size);
-      tetvolume_test::WritePNG(gpu, base + "-gpu.png");
-      tetvolume_test::WritePNG(ref, base + "-ref.png");
-    }
+    const std::string more = ", passes " + std::to_string(mapper->GetLastPasses()) +
+      ", tets visited " + std::to_string(mapper->GetLastTetsVisited());
+    report(std::string(scene.Name) + " " + cameraNames[scene.Camera] + " " +
+        std::to_string(scene.Size),
+      gpu, ref, more.c_str());
+  }
+  // Under model transforms, mirrored too: the entry pass keeps only faces
+  // whose outer side holds the eye, found through the inverse transform.
+  for (const tetvolume_test::RenderedScene& scene :
+    tetvolume_test::RenderTransformedVolumes(dir, size, [] {
+      auto mapper = vtkSmartPointer<vtkGPUTetraRayCastMapper>::New();
+      mapper->SetOpacityThreshold(1.0);
+      return mapper;
+    }))
+  {
+    report(scene.Name + " " + std::to_string(size), scene.Rendered, scene.Reference, "");
   }
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }

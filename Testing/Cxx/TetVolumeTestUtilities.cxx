@@ -28,6 +28,7 @@
 #include "vtkRenderer.h"
 #include "vtkStructuredGrid.h"
 #include "vtkTetVolumeReference.h"
+#include "vtkTransform.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkUnstructuredGridReader.h"
@@ -324,6 +325,89 @@ vtkSmartPointer<vtkImageData> RenderReference(vtkDataSet* data, vtkVolumePropert
     vtkTetVolumeReference::CompositeOverBackground(reference->GetOutput(), black, rgb);
   }
   return rgb;
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkImageData> RenderWithCamera(vtkUnstructuredGridVolumeMapper* mapper,
+  vtkDataSet* data, vtkVolumeProperty* property, int size, vtkCamera* camera,
+  vtkMatrix4x4* matrix)
+{
+  vtkNew<vtkRenderWindow> renWin;
+  renWin->SetMultiSamples(0);
+  renWin->SetOffScreenRendering(1);
+  renWin->SetSize(size, size);
+  vtkNew<vtkRenderer> ren;
+  renWin->AddRenderer(ren);
+  mapper->SetInputDataObject(data);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  volume->SetUserMatrix(matrix);
+  ren->AddVolume(volume);
+  ren->GetActiveCamera()->DeepCopy(camera);
+  renWin->Render();
+  return GrabWindow(renWin);
+}
+
+//------------------------------------------------------------------------------
+vtkSmartPointer<vtkImageData> RenderReferenceWithCamera(vtkDataSet* data,
+  vtkVolumeProperty* property, int size, vtkCamera* camera, vtkMatrix4x4* matrix)
+{
+  vtkNew<vtkTetVolumeReference> reference;
+  reference->SetInputData(data);
+  reference->SetProperty(property);
+  reference->SetCamera(camera);
+  reference->SetVolumeMatrix(matrix);
+  reference->SetSize(size, size);
+  auto rgb = vtkSmartPointer<vtkImageData>::New();
+  if (reference->Render())
+  {
+    const double black[3] = { 0, 0, 0 };
+    vtkTetVolumeReference::CompositeOverBackground(reference->GetOutput(), black, rgb);
+  }
+  return rgb;
+}
+
+//------------------------------------------------------------------------------
+std::vector<RenderedScene> RenderTransformedVolumes(const std::string& dataDir, int size,
+  const std::function<vtkSmartPointer<vtkUnstructuredGridVolumeMapper>()>& newMapper)
+{
+  struct Setup
+  {
+    const char* Name;
+    const char* Dataset;
+    double Mirror;
+    int Camera;
+  };
+  const Setup setups[] = { { "lox transformed volume", "lox", 1.0, OBLIQUE },
+    { "post mirrored volume, eye inside", "post", -1.0, CLOSE_UP },
+    { "spx mirrored volume, parallel", "spx", -1.0, PARALLEL } };
+  std::vector<RenderedScene> scenes;
+  for (const Setup& setup : setups)
+  {
+    vtkSmartPointer<vtkDataSet> data = LoadDataset(dataDir, setup.Dataset);
+    vtkSmartPointer<vtkVolumeProperty> property = MakeProperty(data);
+    double c[3];
+    data->GetCenter(c);
+    vtkNew<vtkTransform> transform;
+    transform->Translate(c);
+    transform->RotateWXYZ(35, 0.3, -1.0, 0.4);
+    transform->Scale(setup.Mirror * 1.3, 0.7, 1.1);
+    transform->Translate(-c[0], -c[1], -c[2]);
+    vtkNew<vtkCamera> camera;
+    SetCamera(camera, data, setup.Camera);
+    if (setup.Camera != CLOSE_UP)
+    {
+      // The camera fits the untransformed bounds: room for the scaled ones.
+      const double dist = camera->GetDistance();
+      camera->SetClippingRange(0.3 * dist, dist + data->GetLength());
+    }
+    vtkSmartPointer<vtkUnstructuredGridVolumeMapper> mapper = newMapper();
+    scenes.push_back({ setup.Name,
+      RenderWithCamera(mapper, data, property, size, camera, transform->GetMatrix()),
+      RenderReferenceWithCamera(data, property, size, camera, transform->GetMatrix()) });
+  }
+  return scenes;
 }
 
 //------------------------------------------------------------------------------

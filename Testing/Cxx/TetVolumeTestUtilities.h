@@ -8,11 +8,13 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 class vtkActor;
 class vtkCamera;
 class vtkDataSet;
 class vtkImageData;
+class vtkMatrix4x4;
 class vtkRenderer;
 class vtkRenderWindow;
 class vtkUnstructuredGrid;
@@ -58,6 +60,33 @@ vtkSmartPointer<vtkImageData> RenderWithMapper(vtkUnstructuredGridVolumeMapper* 
 /** The exact CPU reference image of the same scene, RGB on black. */
 vtkSmartPointer<vtkImageData> RenderReference(vtkDataSet* data, vtkVolumeProperty* property,
   int cameraKind, int w, int h, int convention = 0, int blendMode = 0);
+
+/** Render with a mapper on black with a given camera and volume matrix (may be null). */
+vtkSmartPointer<vtkImageData> RenderWithCamera(vtkUnstructuredGridVolumeMapper* mapper,
+  vtkDataSet* data, vtkVolumeProperty* property, int size, vtkCamera* camera,
+  vtkMatrix4x4* matrix);
+
+/** The exact CPU reference of RenderWithCamera's scene. */
+vtkSmartPointer<vtkImageData> RenderReferenceWithCamera(vtkDataSet* data,
+  vtkVolumeProperty* property, int size, vtkCamera* camera, vtkMatrix4x4* matrix);
+
+/** A scene rendered by a mapper and by the exact reference. */
+struct RenderedScene
+{
+  std::string Name;
+  vtkSmartPointer<vtkImageData> Rendered;
+  vtkSmartPointer<vtkImageData> Reference;
+};
+
+/**
+ * Volumes under a model transform, size x size, each with a new mapper from
+ * newMapper: LOX post rotated and scaled non-uniformly (oblique camera), and
+ * mirrored ones, which turn the faces' winding on screen and the eye's side
+ * of their planes round: post.vtk with the eye inside its large tets
+ * (close-up), SPX in parallel projection.
+ */
+std::vector<RenderedScene> RenderTransformedVolumes(const std::string& dataDir, int size,
+  const std::function<vtkSmartPointer<vtkUnstructuredGridVolumeMapper>()>& newMapper);
 
 struct ImageError
 {
