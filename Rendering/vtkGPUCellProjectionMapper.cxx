@@ -322,7 +322,6 @@ void vtkGPUCellProjectionMapper::RenderVolume(
 {
   Internals& gl = *this->Impl;
   vtkOpenGLClearErrorMacro();
-  this->RenderProblemReported = false;
   if (this->Mesh->GetNumberOfTets() > MaximumDrawnTets)
   {
     this->ReportRenderProblem("The mesh has more tets than one draw call can address.");
@@ -480,29 +479,7 @@ void vtkGPUCellProjectionMapper::RenderVolume(
   ostate->PopFramebufferBindings();
   ostate->vtkglViewport(originX, originY, width, height);
   gl.Composite->Render(context, gl.Accum, gl.Accum, 0, mip, this->Table); // MIP: max in red
-  if (!this->RenderProblemReported)
-  {
-    this->LastRenderProblem.clear();
-  }
   vtkOpenGLCheckErrorMacro("failed after vtkGPUCellProjectionMapper::RenderVolume");
-}
-
-//------------------------------------------------------------------------------
-void vtkGPUCellProjectionMapper::ReportRenderProblem(const std::string& message, bool warning)
-{
-  this->RenderProblemReported = true;
-  if (message != this->LastRenderProblem)
-  {
-    this->LastRenderProblem = message;
-    if (warning)
-    {
-      vtkWarningMacro(<< message);
-    }
-    else
-    {
-      vtkErrorMacro(<< message);
-    }
-  }
 }
 
 //------------------------------------------------------------------------------

@@ -141,10 +141,6 @@ protected:
   std::vector<int> MappedOrder;
   std::vector<unsigned char> Seen;
   vtkIdType LastSkippedCells = 0;
-  // Rendering problems are said once, not every frame, until one renders clean.
-  std::string LastRenderProblem;
-  bool RenderProblemReported = false;
-  void ReportRenderProblem(const std::string& message, bool warning = false);
 
 private:
   vtkGPUCellProjectionMapper(const vtkGPUCellProjectionMapper&) = delete;

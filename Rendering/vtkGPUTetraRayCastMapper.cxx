@@ -260,7 +260,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
   vtkOpenGLClearErrorMacro();
   if (!gl.Prepare(context, this))
   {
-    vtkErrorMacro("Could not build the ray caster's walk or composite shaders.");
+    this->ReportRenderProblem("Could not build the ray caster's walk or composite shaders.");
     return;
   }
   vtkOpenGLState* ostate = context->GetState();
@@ -273,7 +273,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
   }
   if (!gl.Resize(width, height))
   {
-    vtkErrorMacro("Could not create the ray caster's render targets.");
+    this->ReportRenderProblem("Could not create the ray caster's render targets.");
     return;
   }
   // The opaque scene's depth, before we bind anything of ours.
@@ -415,7 +415,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     walk->SetUniformf("tetOpacityThreshold", static_cast<float>(this->OpacityThreshold));
     walk->SetUniformf("tetPeelTolerance", 2e-5f);
     quad.Render();
-    glDepthRange(0.0, 1.0);
+    glDepthRange(0.0, 1.0); // the entry pass's (the scene's comes back with `saved`)
     gl.Accum[cur]->Deactivate();
     gl.State[cur]->Deactivate();
     gl.Entry->Deactivate();
@@ -438,7 +438,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     gl.EntryProgram = context->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
     if (!gl.EntryProgram)
     {
-      vtkErrorMacro("Could not build the entry shader.");
+      this->ReportRenderProblem("Could not build the ray caster's entry shader.");
       ostate->PopFramebufferBindings();
       return;
     }

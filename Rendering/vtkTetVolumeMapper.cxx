@@ -119,6 +119,7 @@ vtkTetVolumeMapper::Frames vtkTetVolumeMapper::ComputeFrames(
 vtkTetVolumeMapper::ScopedGLState::ScopedGLState(vtkOpenGLState* state)
   : State(state)
   , CullFaceMode(GL_BACK)
+  , DepthRange{ 0.0, 1.0 }
   , Viewport(state)
   , Blend(state, GL_BLEND)
   , DepthTest(state, GL_DEPTH_TEST)
@@ -130,11 +131,13 @@ vtkTetVolumeMapper::ScopedGLState::ScopedGLState(vtkOpenGLState* state)
   , BlendFunc(state)
 {
   glGetIntegerv(GL_CULL_FACE_MODE, &this->CullFaceMode);
+  glGetDoublev(GL_DEPTH_RANGE, this->DepthRange);
 }
 
 vtkTetVolumeMapper::ScopedGLState::~ScopedGLState()
 {
   this->State->vtkglCullFace(static_cast<unsigned int>(this->CullFaceMode));
+  glDepthRange(this->DepthRange[0], this->DepthRange[1]);
 }
 
 //------------------------------------------------------------------------------
@@ -181,6 +184,24 @@ void vtkTetVolumeMapper::ReportInputError(const std::string& message)
   {
     this->LastInputError = message;
     vtkErrorMacro("Cannot render this input: " << message);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkTetVolumeMapper::ReportRenderProblem(const std::string& message, bool warning)
+{
+  this->RenderProblemReported = true;
+  if (message != this->LastRenderProblem)
+  {
+    this->LastRenderProblem = message;
+    if (warning)
+    {
+      vtkWarningMacro(<< message);
+    }
+    else
+    {
+      vtkErrorMacro(<< message);
+    }
   }
 }
 
@@ -377,7 +398,12 @@ void vtkTetVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   {
     return;
   }
+  this->RenderProblemReported = false;
   this->RenderVolume(ren, vol, context);
+  if (!this->RenderProblemReported)
+  {
+    this->LastRenderProblem.clear();
+  }
   this->LastInputError.clear();
   this->LastFrameMilliseconds = 1000.0 * (vtkTimerLog::GetUniversalTime() - start);
 }

@@ -190,7 +190,8 @@ protected:
 
   private:
     vtkOpenGLState* State;
-    int CullFaceMode; // vtkOpenGLState has no scoped cull face mode
+    int CullFaceMode;      // vtkOpenGLState has no scoped cull face mode
+    double DepthRange[2];  // nor depth range
     vtkOpenGLState::ScopedglViewport Viewport;
     vtkOpenGLState::ScopedglEnableDisable Blend;
     vtkOpenGLState::ScopedglEnableDisable DepthTest;
@@ -227,6 +228,12 @@ protected:
   /** Say an input problem once (until the input changes), not every frame. */
   void ReportInputError(const std::string& message);
 
+  /**
+   * Say a problem of RenderVolume() (an error, or a warning) once, not every
+   * frame, until a frame renders without one.
+   */
+  void ReportRenderProblem(const std::string& message, bool warning = false);
+
   vtkSmartPointer<vtkTetMesh> Mesh;
   vtkSmartPointer<vtkTetTransferFunction> TransferFunction;
   vtkSmartPointer<vtkTetPreIntegrationTable> Table;
@@ -253,6 +260,8 @@ protected:
   bool LastMerge = false;
   bool MeshValid = false;
   std::string LastInputError;
+  std::string LastRenderProblem;
+  bool RenderProblemReported = false; // in this frame
 
   vtkIdType LastTetsVisited = 0;
   int LastPasses = 0;

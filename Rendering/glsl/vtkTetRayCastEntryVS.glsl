@@ -19,7 +19,6 @@ uniform vec4 tetEntryEye;           // homogeneous eye (w = 0: toward the viewer
 uniform float tetGrowPixels;        // 16 rasterizer snapping steps
 flat out int tetFace;
 
-
 void main()
 {
   int face = gl_VertexID / 3;

@@ -29,10 +29,8 @@
 #include "vtkRenderer.h"
 #include "vtkTetMesh.h"
 #include "vtkTetVolumeReference.h"
-#include "vtkTransform.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
-#include "vtkWindowToImageFilter.h"
 
 #include <cstdlib>
 #include <cstring>
@@ -44,32 +42,14 @@ namespace
 vtkSmartPointer<vtkImageData> RenderWithSphere(
   vtkUnstructuredGridVolumeMapper* mapper, vtkDataSet* data, vtkVolumeProperty* property, int size)
 {
-  vtkNew<vtkRenderWindow> renWin;
-  renWin->SetMultiSamples(0);
-  renWin->SetOffScreenRendering(1);
-  renWin->SetSize(size, size);
-  vtkNew<vtkRenderer> ren;
-  renWin->AddRenderer(ren);
-  mapper->SetInputDataObject(data);
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  volume->SetProperty(property);
-  ren->AddVolume(volume);
   double b[6];
   data->GetBounds(b);
   const double c[3] = { 0.5 * (b[0] + b[1]), 0.5 * (b[2] + b[3]) + 0.2 * (b[3] - b[2]),
     0.5 * (b[4] + b[5]) };
-  ren->AddActor(tetvolume_test::MakeSphereActor(c, 0.22 * data->GetLength()));
-  tetvolume_test::SetCamera(ren->GetActiveCamera(), data, tetvolume_test::OBLIQUE);
-  renWin->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(renWin);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(grab->GetOutput());
-  return image;
+  vtkNew<vtkCamera> camera;
+  tetvolume_test::SetCamera(camera, data, tetvolume_test::OBLIQUE);
+  return tetvolume_test::RenderWithCamera(mapper, data, property, size, camera, nullptr,
+    tetvolume_test::MakeSphereActor(c, 0.22 * data->GetLength()));
 }
 
 int Report(const char* what, vtkImageData* gpu, vtkImageData* ref, double minPSNR,

@@ -330,7 +330,7 @@ vtkSmartPointer<vtkImageData> RenderReference(vtkDataSet* data, vtkVolumePropert
 //------------------------------------------------------------------------------
 vtkSmartPointer<vtkImageData> RenderWithCamera(vtkUnstructuredGridVolumeMapper* mapper,
   vtkDataSet* data, vtkVolumeProperty* property, int size, vtkCamera* camera,
-  vtkMatrix4x4* matrix)
+  vtkMatrix4x4* matrix, vtkProp* opaque)
 {
   vtkNew<vtkRenderWindow> renWin;
   renWin->SetMultiSamples(0);
@@ -344,6 +344,10 @@ vtkSmartPointer<vtkImageData> RenderWithCamera(vtkUnstructuredGridVolumeMapper* 
   volume->SetProperty(property);
   volume->SetUserMatrix(matrix);
   ren->AddVolume(volume);
+  if (opaque)
+  {
+    ren->AddViewProp(opaque);
+  }
   ren->GetActiveCamera()->DeepCopy(camera);
   renWin->Render();
   return GrabWindow(renWin);

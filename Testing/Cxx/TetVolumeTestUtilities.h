@@ -15,6 +15,7 @@ class vtkCamera;
 class vtkDataSet;
 class vtkImageData;
 class vtkMatrix4x4;
+class vtkProp;
 class vtkRenderer;
 class vtkRenderWindow;
 class vtkUnstructuredGrid;
@@ -61,10 +62,13 @@ vtkSmartPointer<vtkImageData> RenderWithMapper(vtkUnstructuredGridVolumeMapper* 
 vtkSmartPointer<vtkImageData> RenderReference(vtkDataSet* data, vtkVolumeProperty* property,
   int cameraKind, int w, int h, int convention = 0, int blendMode = 0);
 
-/** Render with a mapper on black with a given camera and volume matrix (may be null). */
+/**
+ * Render with a mapper on black with a given camera and volume matrix (may
+ * be null), and an opaque prop in the scene if one is given.
+ */
 vtkSmartPointer<vtkImageData> RenderWithCamera(vtkUnstructuredGridVolumeMapper* mapper,
   vtkDataSet* data, vtkVolumeProperty* property, int size, vtkCamera* camera,
-  vtkMatrix4x4* matrix);
+  vtkMatrix4x4* matrix, vtkProp* opaque = nullptr);
 
 /** The exact CPU reference of RenderWithCamera's scene. */
 vtkSmartPointer<vtkImageData> RenderReferenceWithCamera(vtkDataSet* data,
