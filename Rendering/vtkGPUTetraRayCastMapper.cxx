@@ -86,7 +86,7 @@ public:
     this->ReleaseTargets();
     this->Width = w;
     this->Height = h;
-    this->Entry = this->NewTexture(4, false);
+    this->Entry = this->NewTexture(2, false); // (face + 1, t): RG, half the bytes of RGBA
     this->EntryDepth = this->NewTexture(1, true);
     for (int i = 0; i < 2; ++i)
     {

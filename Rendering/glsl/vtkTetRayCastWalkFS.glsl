@@ -16,7 +16,7 @@ uniform isamplerBuffer tetNeighbors; // neighbour opposite each vertex, ascendin
 uniform isamplerBuffer tetXor;       // XOR of the four vertex ids per tet
 #endif
 uniform isamplerBuffer tetBoundary;
-uniform sampler2D tetEntry;          // (face + 1, t, -, -), 0 when none
+uniform sampler2D tetEntry;          // (face + 1, t), read only where the entry pass wrote
 uniform sampler2D tetAccum;          // premultiplied colour so far
 uniform sampler2D tetState;          // (t resume, max scalar, steps, done)
 uniform int tetEyeTet;
