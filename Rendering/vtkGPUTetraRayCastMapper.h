@@ -3,7 +3,8 @@
  * @brief   GPU ray casting through tetrahedral meshes (Weiler et al. 2003).
  *
  * Every pixel's ray finds the boundary face where it enters the mesh by
- * rasterizing the boundary faces, then walks from tet to face-adjacent tet
+ * rasterizing the boundary faces that face the eye (the only ones a ray can
+ * enter through), then walks from tet to face-adjacent tet
  * in the fragment shader, integrating each tet's segment exactly against the
  * transfer function (see vtkTetPreIntegrationTable) and compositing front to
  * back until the opacity reaches OpacityThreshold.
