@@ -479,6 +479,7 @@ void vtkGPUCellProjectionMapper::RenderVolume(
   ostate->PopFramebufferBindings();
   ostate->vtkglViewport(originX, originY, width, height);
   gl.Composite->Render(context, gl.Accum, gl.Accum, 0, mip, this->Table); // MIP: max in red
+  this->ForgetRenderProblems();
   vtkOpenGLCheckErrorMacro("failed after vtkGPUCellProjectionMapper::RenderVolume");
 }
 

@@ -215,12 +215,19 @@ public:
     }
     const bool composite =
       this->Composite->Prepare(context, self->ComposeShader(vtkTetCompositeFS));
+    const std::string entryVS = self->ComposeShader(vtkTetRayCastEntryVS);
+    const std::string entryFS = self->ComposeShader(vtkTetRayCastEntryFS);
+    this->EntryProgram =
+      context->GetShaderCache()->ReadyShaderProgram(entryVS.c_str(), entryFS.c_str(), "");
     this->EmptyVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
     glGenQueries(1, &this->Query);
     GLint subpixelBits = 4; // the least GL allows
     glGetIntegerv(GL_SUBPIXEL_BITS, &subpixelBits);
-    this->GrowPixels = 16.0f / static_cast<float>(1 << std::min(std::max(subpixelBits, 4), 12));
-    this->Ready = composite && this->WalkQuad[0]->Program && this->WalkQuad[1]->Program;
+    // At least 1/16 pixel, whatever a driver says.
+    this->GrowPixels =
+      std::max(16.0f / static_cast<float>(1 << std::min(std::max(subpixelBits, 4), 12)), 0.0625f);
+    this->Ready = composite && this->WalkQuad[0]->Program && this->WalkQuad[1]->Program &&
+      this->EntryProgram;
     return this->Ready;
   }
 };
@@ -260,7 +267,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
   vtkOpenGLClearErrorMacro();
   if (!gl.Prepare(context, this))
   {
-    this->ReportRenderProblem("Could not build the ray caster's walk or composite shaders.");
+    this->ReportRenderProblem("Could not build the ray caster's shaders.");
     return;
   }
   vtkOpenGLState* ostate = context->GetState();
@@ -323,6 +330,11 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     depthOrigin = tmin - 1e-3 * (1.0 - tmin);
   }
   const double depthScale = 1.0 / (1.0 - depthOrigin);
+  glm::dmat4 absMVP; // for the entry pass's bound on its window positions' rounding
+  for (int c = 0; c < 4; ++c)
+  {
+    absMVP[c] = glm::abs(mvp[c]);
+  }
   // The eye in the mesh frame, homogeneous: the clip-space point (0, 0, -1,
   // 0) is the eye for a perspective projection (w > 0 after it) and the
   // direction toward the viewer for a parallel one (w = 0).
@@ -339,6 +351,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
   const bool mip = this->BlendMode == vtkUnstructuredGridVolumeMapper::MAXIMUM_INTENSITY_BLEND;
 
   const ScopedGLState saved(ostate);
+  glDepthRange(0.0, 1.0); // the entry pass's depth ordering needs all of it
   // The renderer's scissor box is in window pixels; our targets start at 0.
   ostate->PushFramebufferBindings();
   ostate->vtkglViewport(0, 0, width, height);
@@ -368,6 +381,11 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
       // the shader for every other pixel.
       gl.WalkFBO[cur]->Bind(GL_READ_FRAMEBUFFER);
       gl.WalkFBO[next]->Bind(GL_DRAW_FRAMEBUFFER);
+      // In this order: vtkOpenGLState's draw-buffer cache compares the first
+      // buffer only, so the first blit may still write both attachments (the
+      // second then puts the state right), and ending on attachment 1 makes
+      // the walk's ActivateDrawBuffers(2) below reach GL (after attachment 0
+      // it was skipped, and the walk wrote no state).
       for (int i = 0; i < 2; ++i)
       {
         gl.WalkFBO[cur]->ActivateReadBuffer(i);
@@ -431,18 +449,6 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     runWalk(true);
   }
 
-  if (!gl.EntryProgram)
-  {
-    const std::string vs = this->ComposeShader(vtkTetRayCastEntryVS);
-    const std::string fs = this->ComposeShader(vtkTetRayCastEntryFS);
-    gl.EntryProgram = context->GetShaderCache()->ReadyShaderProgram(vs.c_str(), fs.c_str(), "");
-    if (!gl.EntryProgram)
-    {
-      this->ReportRenderProblem("Could not build the ray caster's entry shader.");
-      ostate->PopFramebufferBindings();
-      return;
-    }
-  }
   const GLsizei faceVertices = static_cast<GLsizei>(3 * this->Buffers->GetNumberOfBoundaryFaces());
   this->LastPeelLimitReached = false;
   for (int peel = 0;; ++peel)
@@ -475,6 +481,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     gl.EntryProgram->SetUniformi("tetState", gl.State[cur]->GetTextureUnit());
     gl.EntryProgram->SetUniformi("tetOpaqueDepth", gl.OpaqueDepth->GetTextureUnit());
     SetMatrix(gl.EntryProgram, "tetEntryMVP", mvp);
+    SetMatrix(gl.EntryProgram, "tetEntryAbsMVP", absMVP);
     gl.EntryProgram->SetUniform4f("tetEntryEye", eyeHomogeneous);
     gl.EntryProgram->SetUniformf("tetGrowPixels", gl.GrowPixels);
     SetMatrix(gl.EntryProgram, "tetInvMVP", invMVP);
@@ -485,11 +492,15 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     gl.EmptyVAO->Bind();
     // No near/far clipping: entries between the eye and the near plane (or
     // behind it, in parallel projection) start rays for a camera inside.
+    const GLboolean depthClamp = glIsEnabled(GL_DEPTH_CLAMP);
     glEnable(GL_DEPTH_CLAMP);
     glBeginQuery(GL_SAMPLES_PASSED, gl.Query);
     glDrawArrays(GL_TRIANGLES, 0, faceVertices);
     glEndQuery(GL_SAMPLES_PASSED);
-    glDisable(GL_DEPTH_CLAMP);
+    if (!depthClamp)
+    {
+      glDisable(GL_DEPTH_CLAMP);
+    }
     gl.EmptyVAO->Release();
     gl.State[cur]->Deactivate();
     gl.OpaqueDepth->Deactivate();
@@ -522,6 +533,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
   ostate->PopFramebufferBindings();
   ostate->vtkglViewport(originX, originY, width, height);
   gl.Composite->Render(context, gl.Accum[cur], gl.State[cur], 1, mip, this->Table);
+  this->ForgetRenderProblems();
   vtkOpenGLCheckErrorMacro("failed after vtkGPUTetraRayCastMapper::RenderVolume");
 }
 

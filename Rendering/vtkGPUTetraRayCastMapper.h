@@ -4,10 +4,10 @@
  *
  * Every pixel's ray finds the boundary face where it enters the mesh by
  * rasterizing the boundary faces that face the eye (the only ones a ray can
- * enter through), then walks from tet to face-adjacent tet
- * in the fragment shader, integrating each tet's segment exactly against the
- * transfer function (see vtkTetPreIntegrationTable) and compositing front to
- * back until the opacity reaches OpacityThreshold.
+ * enter through), then walks from tet to face-adjacent tet in the fragment
+ * shader, integrating each tet's segment exactly against the transfer
+ * function (see vtkTetPreIntegrationTable) and compositing front to back
+ * until the opacity reaches OpacityThreshold.
  *
  * - Non-convex meshes: a ray that leaves the mesh looks for its next entry
  *   beyond the exit (depth peeling over the boundary faces), until an

@@ -206,6 +206,15 @@ void vtkTetVolumeMapper::ReportRenderProblem(const std::string& message, bool wa
 }
 
 //------------------------------------------------------------------------------
+void vtkTetVolumeMapper::ForgetRenderProblems()
+{
+  if (!this->RenderProblemReported)
+  {
+    this->LastRenderProblem.clear();
+  }
+}
+
+//------------------------------------------------------------------------------
 bool vtkTetVolumeMapper::ExtractScalars(vtkDataSet* grid)
 {
   int cellFlag = 0;
@@ -400,10 +409,6 @@ void vtkTetVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   }
   this->RenderProblemReported = false;
   this->RenderVolume(ren, vol, context);
-  if (!this->RenderProblemReported)
-  {
-    this->LastRenderProblem.clear();
-  }
   this->LastInputError.clear();
   this->LastFrameMilliseconds = 1000.0 * (vtkTimerLog::GetUniversalTime() - start);
 }

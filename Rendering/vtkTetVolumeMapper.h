@@ -230,9 +230,12 @@ protected:
 
   /**
    * Say a problem of RenderVolume() (an error, or a warning) once, not every
-   * frame, until a frame renders without one.
+   * frame, until a frame renders without one: RenderVolume() calls
+   * ForgetRenderProblems() when it drew a whole frame (one that returned
+   * early, e.g. for an empty viewport, says nothing either way).
    */
   void ReportRenderProblem(const std::string& message, bool warning = false);
+  void ForgetRenderProblems();
 
   vtkSmartPointer<vtkTetMesh> Mesh;
   vtkSmartPointer<vtkTetTransferFunction> TransferFunction;

@@ -6,17 +6,20 @@
 // holds the eye; faces clearly facing away become an empty triangle, and
 // faces within rounding of edge-on are kept for the fragment shader's exact
 // test.  Each kept triangle is grown in the window by 16 steps of the
-// rasterizer's vertex snapping (GL_SUBPIXEL_BITS; 1/16 pixel on llvmpipe),
-// so a pixel whose ray passes exactly through a shared edge or vertex is
-// covered by every face there; the fragment shader's exact test keeps the
-// one the ray really enters.  (One step was seen to be enough and a
-// quarter of one not; a full pixel of growth doubled the fragments on
-// meshes with small boundary faces.)
+// rasterizer's vertex snapping (GL_SUBPIXEL_BITS; 1/16 pixel on llvmpipe,
+// at least that anywhere), or by a bound on the rounding of its window
+// positions where that is larger (near the eye), so a pixel whose ray
+// passes exactly through a shared edge or vertex is covered by every face
+// there; the fragment shader's exact test keeps the one the ray really
+// enters.  (One snapping step was seen to be enough and a quarter of one
+// not; a full pixel everywhere doubled the fragments on meshes with small
+// boundary faces.)
 //TET::Common
 uniform isamplerBuffer tetBoundary; // (tet, a, b, c) per boundary face
 uniform mat4 tetEntryMVP;           // normalized mesh frame -> clip
+uniform mat4 tetEntryAbsMVP;        // its entries' absolute values
 uniform vec4 tetEntryEye;           // homogeneous eye (w = 0: toward the viewer)
-uniform float tetGrowPixels;        // 16 rasterizer snapping steps
+uniform float tetGrowPixels;        // 16 rasterizer snapping steps, >= 1/16
 flat out int tetFace;
 
 void main()
@@ -30,7 +33,11 @@ void main()
   tetFace = face;
   vec3 outward = cross(pb - pa, pc - pa);
   vec3 toEye = tetEntryEye.xyz - tetEntryEye.w * pa;
-  if (dot(outward, toEye) < -1.0e-4 * length(outward) * length(toEye))
+  // The tolerance bounds the rounding of the cross product (relative to
+  // its edges, so slivers keep theirs) and of toEye (absolute).
+  float tolerance = length(pb - pa) * length(pc - pa) *
+    (1.0e-4 * length(toEye) + 1.0e-5 * (length(tetEntryEye.xyz) + tetEntryEye.w * length(pa)));
+  if (dot(outward, toEye) < -tolerance)
   {
     gl_Position = vec4(0.0, 0.0, 0.0, 1.0); // no area: no fragments
     return;
@@ -40,7 +47,23 @@ void main()
   gl_Position = c[corner];
   if (c[0].w <= 0.0 || c[1].w <= 0.0 || c[2].w <= 0.0)
   {
-    return; // crosses the eye plane: clipping handles it, no growing
+    // Crosses the eye plane, where window positions mean nothing: grow in
+    // the face's own plane instead, by far more than the rounding of its
+    // coordinates, so that the clipper's rounding of a shared edge (each
+    // face clips it on its own) leaves no gap between two such faces.
+    vec3 p[3] = vec3[3](pa, pb, pc);
+    vec3 here = p[corner];
+    vec3 toPrev = normalize(here - p[(corner + 2) % 3]);
+    vec3 toNext = normalize(p[(corner + 1) % 3] - here);
+    vec3 unitNormal = normalize(outward);
+    vec3 n1 = cross(toPrev, unitNormal); // in-plane, away from the face
+    vec3 n2 = cross(toNext, unitNormal);
+    vec3 miter = (n1 + n2) / max(1.0 + dot(n1, n2), 1.0e-6);
+    float reach = length(miter);
+    miter *= reach > 32.0 ? 32.0 / reach : 1.0;
+    float delta = 1.0e-5 * max(max(length(pa), length(pb)), max(length(pc), 1.0));
+    gl_Position = tetEntryMVP * vec4(here + delta * miter, 1.0);
+    return;
   }
   // Window positions of this corner and its two neighbours.
   vec2 halfSize = 0.5 * tetViewportSize;
@@ -55,7 +78,7 @@ void main()
     return; // degenerate on screen: nothing to grow
   }
   // Outward normals of the two edges at this corner, then the corner that
-  // moves both edges out by tetGrowPixels.  At a needle-sharp corner that
+  // moves both edges out by `grow` (below).  At a needle-sharp corner that
   // point lies far out; its distance is bounded (32 pixels), which still
   // moves the edges near the tip out by a good part of the growth: a sliver
   // face is thinner than the rasterizer's precision there, and bounding the
@@ -63,7 +86,17 @@ void main()
   float orientation = area > 0.0 ? 1.0 : -1.0;
   vec2 n1 = orientation * normalize(vec2(e1.y, -e1.x));
   vec2 n2 = orientation * normalize(vec2(e2.y, -e2.x));
-  vec2 miter = tetGrowPixels * (n1 + n2) / max(1.0 + dot(n1, n2), 1.0e-6);
+  // This corner's window position is rounded by about 1.2e-7 of its terms
+  // over w (a lot near the eye), and the fragment shader's ray as much
+  // again: grow by 32 times that where it beats tetGrowPixels, at most a
+  // pixel.
+  vec3 q = corner == 0 ? pa : (corner == 1 ? pb : pc);
+  vec4 terms = tetEntryAbsMVP * vec4(abs(q), 1.0);
+  vec2 ndc = c[corner].xy / c[corner].w;
+  float rounding = 1.2e-7 * (max(terms.x, terms.y) + max(abs(ndc.x), abs(ndc.y)) * terms.w) /
+    c[corner].w * max(halfSize.x, halfSize.y);
+  float grow = clamp(32.0 * rounding, tetGrowPixels, max(tetGrowPixels, 1.0));
+  vec2 miter = grow * (n1 + n2) / max(1.0 + dot(n1, n2), 1.0e-6);
   float reach = length(miter);
   vec2 offset = reach > 32.0 ? miter * (32.0 / reach) : miter;
   gl_Position.xy += offset / halfSize * gl_Position.w;

@@ -270,8 +270,10 @@ int TestGPUCellProjectionAccuracy(int argc, char* argv[])
     const double dist = camera->GetDistance();
     camera->SetClippingRange(dist, dist + 0.6 * data->GetLength());
     vtkNew<vtkGPUCellProjectionMapper> mapper;
-    vtkSmartPointer<vtkImageData> gpu = tetvolume_test::RenderWithCamera(mapper, data, property, size, camera, nullptr);
-    vtkSmartPointer<vtkImageData> ref = tetvolume_test::RenderReferenceWithCamera(data, property, size, camera, nullptr);
+    vtkSmartPointer<vtkImageData> gpu =
+      tetvolume_test::RenderWithCamera(mapper, data, property, size, camera, nullptr);
+    vtkSmartPointer<vtkImageData> ref =
+      tetvolume_test::RenderReferenceWithCamera(data, property, size, camera, nullptr);
     failures += Report("bluntfin parallel near plane cutting", gpu, ref, 45.0, 32.0, tmp, writeAll);
   }
   for (const tetvolume_test::RenderedScene& scene : tetvolume_test::RenderTransformedVolumes(
@@ -293,8 +295,10 @@ int TestGPUCellProjectionAccuracy(int argc, char* argv[])
     data->GetPoint(data->FindPoint(eye), eye);
     camera->SetPosition(eye);
     vtkNew<vtkGPUCellProjectionMapper> mapper;
-    vtkSmartPointer<vtkImageData> gpu = tetvolume_test::RenderWithCamera(mapper, data, property, size, camera, nullptr);
-    vtkSmartPointer<vtkImageData> ref = tetvolume_test::RenderReferenceWithCamera(data, property, size, camera, nullptr);
+    vtkSmartPointer<vtkImageData> gpu =
+      tetvolume_test::RenderWithCamera(mapper, data, property, size, camera, nullptr);
+    vtkSmartPointer<vtkImageData> ref =
+      tetvolume_test::RenderReferenceWithCamera(data, property, size, camera, nullptr);
     const std::string what = std::string(name) + " eye on a vertex";
     failures += Report(what.c_str(), gpu, ref, 45.0, 32.0, tmp, writeAll);
   }

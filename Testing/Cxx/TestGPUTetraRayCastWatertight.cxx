@@ -163,5 +163,12 @@ int TestGPUTetraRayCastWatertight(int, char*[])
   failures += CheckView(box, property, "parallel along the diagonal", true, diagonal, c, 6.5);
   const double corner[3] = { c[0] + 9, c[1] + 7, c[2] + 11 };
   failures += CheckView(box, property, "perspective from a corner", false, corner, c, 1.0);
+  // The eye 1e-5 of the box's size outside a face: the entry faces around
+  // it cross the eye plane, where the clipper cuts shared edges on its own
+  // for each face (11 pixels lost before those faces grew in their plane).
+  const double hugging[3] = { c[0] + 0.3, c[1] - 0.2, Hi + 0.000075 };
+  const double inward[3] = { c[0] - 2.0, c[1] + 1.5, Lo + 1.0 };
+  failures +=
+    CheckView(box, property, "perspective, eye hugging a face", false, hugging, inward, 1.0);
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }

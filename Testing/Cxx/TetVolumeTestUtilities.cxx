@@ -382,10 +382,11 @@ std::vector<RenderedScene> RenderTransformedVolumes(const std::string& dataDir, 
     const char* Dataset;
     double Mirror;
     int Camera;
+    bool NearPlaneCutting;
   };
-  const Setup setups[] = { { "lox transformed volume", "lox", 1.0, OBLIQUE },
-    { "post mirrored volume, eye inside", "post", -1.0, CLOSE_UP },
-    { "spx mirrored volume, parallel", "spx", -1.0, PARALLEL } };
+  const Setup setups[] = { { "lox transformed volume", "lox", 1.0, OBLIQUE, false },
+    { "post mirrored volume, eye inside", "post", -1.0, CLOSE_UP, false },
+    { "spx mirrored volume, parallel, near plane cutting", "spx", -1.0, PARALLEL, true } };
   std::vector<RenderedScene> scenes;
   for (const Setup& setup : setups)
   {
@@ -400,10 +401,15 @@ std::vector<RenderedScene> RenderTransformedVolumes(const std::string& dataDir, 
     transform->Translate(-c[0], -c[1], -c[2]);
     vtkNew<vtkCamera> camera;
     SetCamera(camera, data, setup.Camera);
-    if (setup.Camera != CLOSE_UP)
+    const double dist = camera->GetDistance();
+    if (setup.NearPlaneCutting)
+    {
+      // Through the middle: parallel rays start at entry faces behind it.
+      camera->SetClippingRange(dist, dist + data->GetLength());
+    }
+    else if (setup.Camera != CLOSE_UP)
     {
       // The camera fits the untransformed bounds: room for the scaled ones.
-      const double dist = camera->GetDistance();
       camera->SetClippingRange(0.3 * dist, dist + data->GetLength());
     }
     vtkSmartPointer<vtkUnstructuredGridVolumeMapper> mapper = newMapper();
