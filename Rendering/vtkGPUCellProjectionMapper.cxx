@@ -383,24 +383,15 @@ void vtkGPUCellProjectionMapper::RenderVolume(
     this->LastBytesUploaded += static_cast<vtkIdType>(count * sizeof(int));
   }
 
-  vtkCamera* camera = ren->GetActiveCamera();
   const vtkTetVolumeMapper::Frames frames = this->ComputeFrames(ren, vol, width, height);
   const glm::dmat4& mvp = frames.MVP;
   const glm::dmat4& invMVP = frames.InverseMVP;
   const glm::mat3 lengthMatrix(frames.LengthMatrix);
-  // The centre of projection is clip space's point at infinity along z: the
-  // eye (perspective) or, negated, the direction to the viewer (parallel),
-  // exactly as the fragment shader's rays see it.
-  const glm::dvec4 projectionCenter = invMVP * glm::dvec4(0, 0, 1, 0);
-  glm::vec4 eye;
-  if (camera->GetParallelProjection())
-  {
-    eye = glm::vec4(glm::vec3(-glm::normalize(glm::dvec3(projectionCenter))), 0.0f);
-  }
-  else
-  {
-    eye = glm::vec4(glm::vec3(glm::dvec3(projectionCenter) / projectionCenter.w), 1.0f);
-  }
+  // The eye (w = 1), or the direction toward the viewer (w = 0), exactly as
+  // the fragment shader's rays see it.
+  const glm::vec4 eye = frames.Eye.w > 0.0
+    ? glm::vec4(glm::vec3(glm::dvec3(frames.Eye) / frames.Eye.w), 1.0f)
+    : glm::vec4(glm::vec3(glm::normalize(glm::dvec3(frames.Eye))), 0.0f);
   const bool mip = this->BlendMode == vtkUnstructuredGridVolumeMapper::MAXIMUM_INTENSITY_BLEND;
 
   const ScopedGLState saved(ostate);

@@ -291,7 +291,6 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
   const vtkTetVolumeMapper::Frames frames = this->ComputeFrames(ren, vol, width, height);
   const glm::dmat4& mvp = frames.MVP;
   const glm::dmat4& invMVP = frames.InverseMVP;
-  const glm::dmat4& dataToWorld = frames.DataToWorld;
   const glm::mat3 lengthMatrix(frames.LengthMatrix);
   const double lengthScale = frames.LengthScale;
 
@@ -306,9 +305,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     const double* range = camera->GetClippingRange();
     depthOrigin = -range[0] / (range[1] - range[0]); // the eye's t
     resumeStart = depthOrigin;
-    const glm::dvec4 eye = glm::inverse(dataToWorld) *
-      glm::dvec4(camera->GetPosition()[0], camera->GetPosition()[1], camera->GetPosition()[2], 1);
-    const double eyeData[3] = { eye.x / eye.w, eye.y / eye.w, eye.z / eye.w };
+    const double eyeData[3] = { frames.EyeData.x, frames.EyeData.y, frames.EyeData.z };
     eyeTet = static_cast<int>(this->Mesh->FindTet(eyeData, this->EyeTetHint));
     if (eyeTet >= 0)
     {
@@ -335,14 +332,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
   {
     absMVP[c] = glm::abs(mvp[c]);
   }
-  // The eye in the mesh frame, homogeneous: the clip-space point (0, 0, -1,
-  // 0) is the eye for a perspective projection (w > 0 after it) and the
-  // direction toward the viewer for a parallel one (w = 0).
-  const glm::dvec4 eyeMesh = invMVP * glm::dvec4(0.0, 0.0, -1.0, 0.0);
-  const double eyeNorm = glm::length(eyeMesh);
-  const float eyeHomogeneous[4] = { static_cast<float>(eyeMesh.x / eyeNorm),
-    static_cast<float>(eyeMesh.y / eyeNorm), static_cast<float>(eyeMesh.z / eyeNorm),
-    static_cast<float>(parallel ? 0.0 : eyeMesh.w / eyeNorm) };
+  const glm::vec4 eyeHomogeneous(frames.Eye);
   const vtkIdType numTets = this->Mesh->GetNumberOfTets();
   const int maxSteps = this->MaximumStepsPerRay > 0
     ? this->MaximumStepsPerRay
@@ -482,7 +472,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     gl.EntryProgram->SetUniformi("tetOpaqueDepth", gl.OpaqueDepth->GetTextureUnit());
     SetMatrix(gl.EntryProgram, "tetEntryMVP", mvp);
     SetMatrix(gl.EntryProgram, "tetEntryAbsMVP", absMVP);
-    gl.EntryProgram->SetUniform4f("tetEntryEye", eyeHomogeneous);
+    gl.EntryProgram->SetUniform4f("tetEntryEye", glm::value_ptr(eyeHomogeneous));
     gl.EntryProgram->SetUniformf("tetGrowPixels", gl.GrowPixels);
     SetMatrix(gl.EntryProgram, "tetInvMVP", invMVP);
     const float viewport[2] = { static_cast<float>(width), static_cast<float>(height) };

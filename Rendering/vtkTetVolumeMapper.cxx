@@ -112,6 +112,14 @@ vtkTetVolumeMapper::Frames vtkTetVolumeMapper::ComputeFrames(
   const glm::dmat3 linear(f.DataToWorld * normToData);
   f.LengthScale = maxAbs(linear, 3);
   f.LengthMatrix = linear / f.LengthScale;
+  f.Eye = f.InverseMVP * glm::dvec4(0.0, 0.0, -1.0, 0.0);
+  if (ren->GetActiveCamera()->GetParallelProjection())
+  {
+    f.Eye.w = 0.0;
+  }
+  f.Eye /= glm::length(f.Eye);
+  const glm::dvec4 eyeData = normToData * f.Eye;
+  f.EyeData = f.Eye.w > 0.0 ? glm::dvec3(eyeData) / eyeData.w : glm::dvec3(0.0);
   return f;
 }
 

@@ -161,7 +161,10 @@ protected:
    * at 1e-30 would otherwise vanish in the rasterizer), its inverse, data to
    * world, and the linear part of normalized frame to world split as
    * LengthScale * LengthMatrix, so float lengths neither overflow nor
-   * underflow.
+   * underflow.  Eye: the centre of projection in the normalized frame,
+   * homogeneous, of unit length: w > 0 for a perspective projection, w = 0
+   * and xyz toward the viewer for a parallel one (the clip-space point (0,
+   * 0, -1, 0) mapped back, so view shear and stereo are honoured).
    */
   struct Frames
   {
@@ -170,6 +173,8 @@ protected:
     glm::dmat4 DataToWorld;
     glm::dmat3 LengthMatrix;
     double LengthScale = 1.0;
+    glm::dvec4 Eye;
+    glm::dvec3 EyeData; // perspective: the eye in data coordinates
   };
   Frames ComputeFrames(vtkRenderer* ren, vtkVolume* vol, int width, int height) const;
 
