@@ -51,6 +51,10 @@ void main()
     // the face's own plane instead, by far more than the rounding of its
     // coordinates, so that the clipper's rounding of a shared edge (each
     // face clips it on its own) leaves no gap between two such faces.
+    if (!(dot(outward, outward) > 0.0))
+    {
+      return; // degenerate: no plane to grow in
+    }
     vec3 p[3] = vec3[3](pa, pb, pc);
     vec3 here = p[corner];
     vec3 toPrev = normalize(here - p[(corner + 2) % 3]);
