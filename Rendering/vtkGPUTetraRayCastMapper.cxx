@@ -306,7 +306,9 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     depthOrigin = -range[0] / (range[1] - range[0]); // the eye's t
     resumeStart = depthOrigin;
     const double eyeData[3] = { frames.EyeData.x, frames.EyeData.y, frames.EyeData.z };
-    eyeTet = static_cast<int>(this->Mesh->FindTet(eyeData, this->EyeTetHint));
+    eyeTet = frames.Eye.w > 0.0
+      ? static_cast<int>(this->Mesh->FindTet(eyeData, this->EyeTetHint))
+      : -1;
     if (eyeTet >= 0)
     {
       this->EyeTetHint = eyeTet;
@@ -441,6 +443,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
 
   const GLsizei faceVertices = static_cast<GLsizei>(3 * this->Buffers->GetNumberOfBoundaryFaces());
   this->LastPeelLimitReached = false;
+  const GLboolean depthClamp = glIsEnabled(GL_DEPTH_CLAMP); // the scene's, put back
   for (int peel = 0;; ++peel)
   {
     if (peel >= this->MaximumPeels)
@@ -482,7 +485,6 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     gl.EmptyVAO->Bind();
     // No near/far clipping: entries between the eye and the near plane (or
     // behind it, in parallel projection) start rays for a camera inside.
-    const GLboolean depthClamp = glIsEnabled(GL_DEPTH_CLAMP);
     glEnable(GL_DEPTH_CLAMP);
     glBeginQuery(GL_SAMPLES_PASSED, gl.Query);
     glDrawArrays(GL_TRIANGLES, 0, faceVertices);

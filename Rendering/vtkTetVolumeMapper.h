@@ -235,11 +235,15 @@ protected:
 
   /**
    * Say a problem of RenderVolume() (an error, or a warning) once, not every
-   * frame, until a frame renders without one: RenderVolume() calls
-   * ForgetRenderProblems() when it drew a whole frame (one that returned
-   * early, e.g. for an empty viewport, says nothing either way).
+   * frame, until a frame renders without one.
    */
   void ReportRenderProblem(const std::string& message, bool warning = false);
+
+  /**
+   * Forget the last problem unless this frame reported one: RenderVolume()
+   * calls it at the end of a whole frame (one that returns early, e.g. for
+   * an empty viewport, says nothing either way).
+   */
   void ForgetRenderProblems();
 
   vtkSmartPointer<vtkTetMesh> Mesh;

@@ -11,9 +11,11 @@
 // positions where that is larger (near the eye), so a pixel whose ray
 // passes exactly through a shared edge or vertex is covered by every face
 // there; the fragment shader's exact test keeps the one the ray really
-// enters.  (One snapping step was seen to be enough and a quarter of one
-// not; a full pixel everywhere doubled the fragments on meshes with small
-// boundary faces.)
+// enters.  A face crossing the eye plane, or with a corner so near it that
+// that bound passes a pixel, grows in its own plane instead.  (One
+// snapping step was seen to be enough and a quarter of one not; a full
+// pixel everywhere doubled the fragments on meshes with small boundary
+// faces.)
 //TET::Common
 uniform isamplerBuffer tetBoundary; // (tet, a, b, c) per boundary face
 uniform mat4 tetEntryMVP;           // normalized mesh frame -> clip
@@ -42,20 +44,40 @@ void main()
     gl_Position = vec4(0.0, 0.0, 0.0, 1.0); // no area: no fragments
     return;
   }
+  vec3 p[3] = vec3[3](pa, pb, pc);
   vec4 c[3] = vec4[3](
     tetEntryMVP * vec4(pa, 1.0), tetEntryMVP * vec4(pb, 1.0), tetEntryMVP * vec4(pc, 1.0));
   gl_Position = c[corner];
-  if (c[0].w <= 0.0 || c[1].w <= 0.0 || c[2].w <= 0.0)
+  vec2 halfSize = 0.5 * tetViewportSize;
+  float pixels = max(halfSize.x, halfSize.y);
+  // Each corner's window position is rounded by about 1.2e-7 of its terms
+  // over w (a lot near the eye), and the fragment shader's ray as much
+  // again: the growth covers 32 times that where it beats tetGrowPixels.
+  float rounding[3];
+  float wMax = 0.0;
+  bool nearEye = false;
+  for (int k = 0; k < 3; ++k)
   {
-    // Crosses the eye plane, where window positions mean nothing: grow in
-    // the face's own plane instead, by far more than the rounding of its
-    // coordinates, so that the clipper's rounding of a shared edge (each
-    // face clips it on its own) leaves no gap between two such faces.
-    if (!(dot(outward, outward) > 0.0))
+    vec4 terms = tetEntryAbsMVP * vec4(abs(p[k]), 1.0);
+    vec2 ndc = c[k].xy / c[k].w;
+    rounding[k] = 32.0 * 1.2e-7 *
+      (max(terms.x, terms.y) + max(abs(ndc.x), abs(ndc.y)) * terms.w) / c[k].w * pixels;
+    wMax = max(wMax, c[k].w);
+    nearEye = nearEye || !(c[k].w > 0.0) || rounding[k] > 1.0;
+  }
+  if (nearEye)
+  {
+    // Crossing the eye plane, or so close to it that window positions mean
+    // little: grow in the face's own plane instead, by far more than the
+    // rounding of its coordinates and by tetGrowPixels at its farthest
+    // corner, so that the clipper (which cuts a shared edge for each face on
+    // its own) leaves no gap between two such faces.
+    bool degenerate = !(dot(pb - pa, pb - pa) > 0.0 && dot(pc - pb, pc - pb) > 0.0 &&
+      dot(pa - pc, pa - pc) > 0.0 && dot(outward, outward) > 0.0);
+    if (degenerate)
     {
-      return; // degenerate: no plane to grow in
+      return; // no plane to grow in
     }
-    vec3 p[3] = vec3[3](pa, pb, pc);
     vec3 here = p[corner];
     vec3 toPrev = normalize(here - p[(corner + 2) % 3]);
     vec3 toNext = normalize(p[(corner + 1) % 3] - here);
@@ -65,41 +87,35 @@ void main()
     vec3 miter = (n1 + n2) / max(1.0 + dot(n1, n2), 1.0e-6);
     float reach = length(miter);
     miter *= reach > 32.0 ? 32.0 / reach : 1.0;
-    float delta = 1.0e-5 * max(max(length(pa), length(pb)), max(length(pc), 1.0));
-    gl_Position = tetEntryMVP * vec4(here + delta * miter, 1.0);
+    // A pixel at depth w spans about w / (pixels * |row|) of the frame.
+    float rowScale = min(length(vec3(tetEntryMVP[0][0], tetEntryMVP[1][0], tetEntryMVP[2][0])),
+      length(vec3(tetEntryMVP[0][1], tetEntryMVP[1][1], tetEntryMVP[2][1])));
+    float size = max(max(length(pa), length(pb)), max(length(pc), 1.0));
+    float delta = max(1.0e-5 * size, tetGrowPixels * wMax / (pixels * max(rowScale, 1.0e-30)));
+    gl_Position = tetEntryMVP * vec4(here + min(delta, 1.0e-2 * size) * miter, 1.0);
     return;
   }
   // Window positions of this corner and its two neighbours.
-  vec2 halfSize = 0.5 * tetViewportSize;
-  vec2 p = c[corner].xy / c[corner].w * halfSize;
+  vec2 q = c[corner].xy / c[corner].w * halfSize;
   vec2 prev = c[(corner + 2) % 3].xy / c[(corner + 2) % 3].w * halfSize;
   vec2 next = c[(corner + 1) % 3].xy / c[(corner + 1) % 3].w * halfSize;
-  vec2 e1 = p - prev;
-  vec2 e2 = next - p;
+  vec2 e1 = q - prev;
+  vec2 e2 = next - q;
   float area = e1.x * e2.y - e1.y * e2.x;
   if (abs(area) < 1e-12 || dot(e1, e1) == 0.0 || dot(e2, e2) == 0.0)
   {
     return; // degenerate on screen: nothing to grow
   }
   // Outward normals of the two edges at this corner, then the corner that
-  // moves both edges out by `grow` (below).  At a needle-sharp corner that
-  // point lies far out; its distance is bounded (32 pixels), which still
-  // moves the edges near the tip out by a good part of the growth: a sliver
-  // face is thinner than the rasterizer's precision there, and bounding the
-  // move any tighter left such pixels without their entry face.
+  // moves both edges out by `grow`.  At a needle-sharp corner that point
+  // lies far out; its distance is bounded (32 pixels), which still moves
+  // the edges near the tip out by a good part of the growth: a sliver face
+  // is thinner than the rasterizer's precision there, and bounding the move
+  // any tighter left such pixels without their entry face.
   float orientation = area > 0.0 ? 1.0 : -1.0;
   vec2 n1 = orientation * normalize(vec2(e1.y, -e1.x));
   vec2 n2 = orientation * normalize(vec2(e2.y, -e2.x));
-  // This corner's window position is rounded by about 1.2e-7 of its terms
-  // over w (a lot near the eye), and the fragment shader's ray as much
-  // again: grow by 32 times that where it beats tetGrowPixels, at most a
-  // pixel.
-  vec3 q = corner == 0 ? pa : (corner == 1 ? pb : pc);
-  vec4 terms = tetEntryAbsMVP * vec4(abs(q), 1.0);
-  vec2 ndc = c[corner].xy / c[corner].w;
-  float rounding = 1.2e-7 * (max(terms.x, terms.y) + max(abs(ndc.x), abs(ndc.y)) * terms.w) /
-    c[corner].w * max(halfSize.x, halfSize.y);
-  float grow = clamp(32.0 * rounding, tetGrowPixels, max(tetGrowPixels, 1.0));
+  float grow = max(tetGrowPixels, rounding[corner]);
   vec2 miter = grow * (n1 + n2) / max(1.0 + dot(n1, n2), 1.0e-6);
   float reach = length(miter);
   vec2 offset = reach > 32.0 ? miter * (32.0 / reach) : miter;

@@ -386,6 +386,7 @@ std::vector<RenderedScene> RenderTransformedVolumes(const std::string& dataDir, 
   };
   const Setup setups[] = { { "lox transformed volume", "lox", 1.0, OBLIQUE, false },
     { "post mirrored volume, eye inside", "post", -1.0, CLOSE_UP, false },
+    { "spx mirrored volume, parallel", "spx", -1.0, PARALLEL, false },
     { "spx mirrored volume, parallel, near plane cutting", "spx", -1.0, PARALLEL, true } };
   std::vector<RenderedScene> scenes;
   for (const Setup& setup : setups)

@@ -87,7 +87,7 @@ struct RenderedScene
  * newMapper: LOX post rotated and scaled non-uniformly (oblique camera), and
  * mirrored ones, which turn the faces' winding on screen and the eye's side
  * of their planes round: post.vtk with the eye inside its large tets
- * (close-up), SPX in parallel projection with the near plane through it.
+ * (close-up), SPX in parallel projection, also with the near plane through it.
  */
 std::vector<RenderedScene> RenderTransformedVolumes(const std::string& dataDir, int size,
   const std::function<vtkSmartPointer<vtkUnstructuredGridVolumeMapper>()>& newMapper);
