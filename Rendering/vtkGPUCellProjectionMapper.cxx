@@ -42,12 +42,6 @@ vtkStandardNewMacro(vtkGPUCellProjectionMapper);
 
 namespace
 {
-void SetMatrix(vtkShaderProgram* program, const char* name, const glm::dmat4& m)
-{
-  glm::mat4 f(m);
-  program->SetUniformMatrix4x4(name, glm::value_ptr(f));
-}
-
 // The most tets the draws can address: 4 vertex ids per tet (GLint).
 constexpr vtkIdType MaximumDrawnTets = VTK_INT_MAX / 4;
 
@@ -430,8 +424,8 @@ void vtkGPUCellProjectionMapper::RenderVolume(
   opaqueDepth->Activate();
   draw->SetUniformi("tetOrder", gl.Order->GetTextureUnit());
   draw->SetUniformi("tetOpaqueDepth", opaqueDepth->GetTextureUnit());
-  SetMatrix(draw, "tetMVP", mvp);
-  SetMatrix(draw, "tetInvMVP", invMVP);
+  SetUniformMatrix(draw, "tetMVP", mvp);
+  SetUniformMatrix(draw, "tetInvMVP", invMVP);
   draw->SetUniformMatrix3x3("tetLengthMatrix", const_cast<float*>(glm::value_ptr(lengthMatrix)));
   draw->SetUniformf("tetLengthScale", static_cast<float>(frames.LengthScale));
   const float viewport[2] = { static_cast<float>(width), static_cast<float>(height) };

@@ -38,15 +38,6 @@
 
 vtkStandardNewMacro(vtkGPUTetraRayCastMapper);
 
-namespace
-{
-void SetMatrix(vtkShaderProgram* program, const char* name, const glm::dmat4& m)
-{
-  glm::mat4 f(m);
-  program->SetUniformMatrix4x4(name, glm::value_ptr(f));
-}
-}
-
 //------------------------------------------------------------------------------
 // The GL objects of one context: render targets, programs, the query.
 class vtkGPUTetraRayCastMapper::Internals
@@ -411,7 +402,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     walk->SetUniformi("tetState", gl.State[cur]->GetTextureUnit());
     walk->SetUniformi("tetEntry", gl.Entry->GetTextureUnit());
     walk->SetUniformi("tetOpaqueDepth", gl.OpaqueDepth->GetTextureUnit());
-    SetMatrix(walk, "tetInvMVP", invMVP);
+    SetUniformMatrix(walk, "tetInvMVP", invMVP);
     walk->SetUniformMatrix3x3("tetLengthMatrix", const_cast<float*>(glm::value_ptr(lengthMatrix)));
     walk->SetUniformf("tetLengthScale", static_cast<float>(lengthScale));
     const float viewport[2] = { static_cast<float>(width), static_cast<float>(height) };
@@ -443,7 +434,6 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
 
   const GLsizei faceVertices = static_cast<GLsizei>(3 * this->Buffers->GetNumberOfBoundaryFaces());
   this->LastPeelLimitReached = false;
-  const GLboolean depthClamp = glIsEnabled(GL_DEPTH_CLAMP); // the scene's, put back
   for (int peel = 0;; ++peel)
   {
     if (peel >= this->MaximumPeels)
@@ -473,11 +463,11 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     gl.OpaqueDepth->Activate();
     gl.EntryProgram->SetUniformi("tetState", gl.State[cur]->GetTextureUnit());
     gl.EntryProgram->SetUniformi("tetOpaqueDepth", gl.OpaqueDepth->GetTextureUnit());
-    SetMatrix(gl.EntryProgram, "tetEntryMVP", mvp);
-    SetMatrix(gl.EntryProgram, "tetEntryAbsMVP", absMVP);
+    SetUniformMatrix(gl.EntryProgram, "tetEntryMVP", mvp);
+    SetUniformMatrix(gl.EntryProgram, "tetEntryAbsMVP", absMVP);
     gl.EntryProgram->SetUniform4f("tetEntryEye", glm::value_ptr(eyeHomogeneous));
     gl.EntryProgram->SetUniformf("tetGrowPixels", gl.GrowPixels);
-    SetMatrix(gl.EntryProgram, "tetInvMVP", invMVP);
+    SetUniformMatrix(gl.EntryProgram, "tetInvMVP", invMVP);
     const float viewport[2] = { static_cast<float>(width), static_cast<float>(height) };
     gl.EntryProgram->SetUniform2f("tetViewportSize", viewport);
     gl.EntryProgram->SetUniformf("tetDepthOrigin", static_cast<float>(depthOrigin));
@@ -489,10 +479,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     glBeginQuery(GL_SAMPLES_PASSED, gl.Query);
     glDrawArrays(GL_TRIANGLES, 0, faceVertices);
     glEndQuery(GL_SAMPLES_PASSED);
-    if (!depthClamp)
-    {
-      glDisable(GL_DEPTH_CLAMP);
-    }
+    glDisable(GL_DEPTH_CLAMP);
     gl.EmptyVAO->Release();
     gl.State[cur]->Deactivate();
     gl.OpaqueDepth->Deactivate();

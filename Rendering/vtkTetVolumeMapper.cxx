@@ -29,6 +29,8 @@
 #include "vtkTetCommon.h"
 #include "vtkTetPreIntegration.h"
 
+#include <glm/gtc/type_ptr.hpp>
+
 #include <cmath>
 #include <sstream>
 
@@ -66,6 +68,14 @@ void vtkTetVolumeMapper::SetInputData(vtkDataSet* input)
 void vtkTetVolumeMapper::SetInputData(vtkUnstructuredGridBase* input)
 {
   this->SetInputDataInternal(0, input);
+}
+
+//------------------------------------------------------------------------------
+void vtkTetVolumeMapper::SetUniformMatrix(
+  vtkShaderProgram* program, const char* name, const glm::dmat4& m)
+{
+  glm::mat4 f(m);
+  program->SetUniformMatrix4x4(name, glm::value_ptr(f));
 }
 
 //------------------------------------------------------------------------------
@@ -128,6 +138,7 @@ vtkTetVolumeMapper::ScopedGLState::ScopedGLState(vtkOpenGLState* state)
   : State(state)
   , CullFaceMode(GL_BACK)
   , DepthRange{ 0.0, 1.0 }
+  , DepthClamp(glIsEnabled(GL_DEPTH_CLAMP) == GL_TRUE)
   , Viewport(state)
   , Blend(state, GL_BLEND)
   , DepthTest(state, GL_DEPTH_TEST)
@@ -146,6 +157,14 @@ vtkTetVolumeMapper::ScopedGLState::~ScopedGLState()
 {
   this->State->vtkglCullFace(static_cast<unsigned int>(this->CullFaceMode));
   glDepthRange(this->DepthRange[0], this->DepthRange[1]);
+  if (this->DepthClamp)
+  {
+    glEnable(GL_DEPTH_CLAMP);
+  }
+  else
+  {
+    glDisable(GL_DEPTH_CLAMP);
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -41,6 +41,7 @@ class vtkTetMesh;
 class vtkTetMeshBuffers;
 class vtkTetPreIntegrationTable;
 class vtkTetTransferFunction;
+class vtkShaderProgram;
 class vtkTextureObject;
 
 class VTKRENDERINGTETVOLUME_EXPORT vtkTetVolumeMapper : public vtkUnstructuredGridVolumeMapper
@@ -181,6 +182,9 @@ protected:
   /** A VTK (row-major) matrix as GLM's column-major one. */
   static glm::dmat4 ToGLM(vtkMatrix4x4* m);
 
+  /** Set a mat4 uniform from a double matrix (as float). */
+  static void SetUniformMatrix(vtkShaderProgram* program, const char* name, const glm::dmat4& m);
+
   /**
    * The GL state the mappers' passes change, as the scene had it, put back
    * when this goes out of scope.
@@ -197,6 +201,7 @@ protected:
     vtkOpenGLState* State;
     int CullFaceMode;      // vtkOpenGLState has no scoped cull face mode
     double DepthRange[2];  // nor depth range
+    bool DepthClamp;       // nor GL_DEPTH_CLAMP
     vtkOpenGLState::ScopedglViewport Viewport;
     vtkOpenGLState::ScopedglEnableDisable Blend;
     vtkOpenGLState::ScopedglEnableDisable DepthTest;
