@@ -29,6 +29,17 @@ int CheckBadInput(
 {
   vtkSmartPointer<vtkDataSet> post = LoadDataset(dataDir, "post");
   int failures = 0;
+  // Renders data (TF from tfData) into image: no error, and the exact picture.
+  auto expectCleanAndCorrect = [&](const char* what, vtkDataSet* data, vtkDataSet* tfData,
+                                 vtkImageData* image) {
+    const Counter c = RenderFrames(make(), data, tfData, image);
+    if (c.Errors)
+    {
+      std::cerr << "FAILED: " << what << " raised " << c.Errors << " error(s)\n";
+      ++failures;
+    }
+    failures += ExpectCorrect(what, data, tfData, image);
+  };
   {
     vtkSmartPointer<vtkTetVolumeMapper> mapper = make();
     vtkNew<vtkUnstructuredGrid> empty;
@@ -82,15 +93,8 @@ int CheckBadInput(
       s->SetComponent(i, 0, i % 2 ? std::numeric_limits<double>::quiet_NaN()
                                   : std::numeric_limits<double>::infinity());
     }
-    vtkSmartPointer<vtkTetVolumeMapper> mapper = make();
     vtkNew<vtkImageData> image;
-    const Counter c = RenderFrames(mapper, holes, post, image);
-    if (c.Errors)
-    {
-      std::cerr << "FAILED: NaN scalars raised " << c.Errors << " error(s)\n";
-      ++failures;
-    }
-    failures += ExpectCorrect("NaN and Inf scalars", holes, post, image);
+    expectCleanAndCorrect("NaN and Inf scalars", holes, post, image);
     // ...and the holes really show: the picture is not the intact mesh's.
     vtkSmartPointer<vtkImageData> intact = tetvolume_test::RenderReference(
       post, tetvolume_test::MakeProperty(post), tetvolume_test::OBLIQUE, 96, 96);
@@ -123,15 +127,8 @@ int CheckBadInput(
   {
     // Mixed linear cells: a hexahedral grid with some tets; split exactly.
     vtkSmartPointer<vtkImageData> block = tetvolume_test::MakeHexahedralBlock();
-    vtkSmartPointer<vtkTetVolumeMapper> mapper = make();
     vtkNew<vtkImageData> image;
-    const Counter c = RenderFrames(mapper, block, block, image);
-    if (c.Errors)
-    {
-      std::cerr << "FAILED: hexahedra raised " << c.Errors << " error(s)\n";
-      ++failures;
-    }
-    failures += ExpectCorrect("hexahedra (split into tets)", block, block, image);
+    expectCleanAndCorrect("hexahedra (split into tets)", block, block, image);
   }
   {
     // A mesh too large for the GPU's buffer limit (lowered for the test).
