@@ -52,62 +52,47 @@ float tetOpaqueT(vec2 fragCoord, vec2 rayW)
   return clamp(z * rayW.y / ((1.0 - z) * rayW.x + z * rayW.y), 0.0, 1.0);
 }
 
-// Plücker side tests of the pixel's ray against mesh edges (tetSetRay()
-// first), shared by the entry and walk passes.
+// Side tests of the pixel's ray against mesh edges (tetSetRay() first),
+// shared by the entry and walk passes.  Vertices are projected once onto
+// the plane through the ray's origin perpendicular to it, in an
+// orthonormal frame (rayE1, rayE2, D/|D|); the Plücker side of the ray
+// against edge u -> v is then |D| times the 2D cross product of the two
+// projections.  A vertex thus carries 4 floats besides its id, not 12: a
+// software rasterizer keeps the walk loop's variables in memory under the
+// lane mask, so each carried float costs in every step.
 vec3 rayO;
 vec3 rayD;
-vec3 rayM;        // moment: cross(rayO, rayD)
-float rayInvDD;   // 1 / dot(rayD, rayD)
-vec3 rayTie1;     // the tie-break directions of tetSide, crossed with the ray
-vec3 rayTie2;
-vec3 rayTie3;
-float rayTie3O;   // the origin against rayTie3
-vec2 rayNorms;    // |rayD|_1, |rayM|_1: the scale of a side's rounding error
+float rayInvDD;  // 1 / dot(rayD, rayD)
+vec3 rayE1;      // the projection frame
+vec3 rayE2;
+float rayScale;  // |O|_1 + 1: the scale of a projection's rounding error
 // 1 once a ray got stuck circling an edge: rounding-level sides then count
 // as 0 too (see tetSide).
 float tetRelaxed = 0.0;
 
-// Fixed generic directions: a ray exactly through an edge takes the sign a
-// ray moved by an infinitesimal amount would, its origin along tetTieU1,
-// then tetTieU2, then its direction along tetTieU3 (simulation of
-// simplicity).  Every tet around the edge sees the same sign, and the signs
-// of all edges belong to one real (moved) line, so a ray along an edge or
-// through a vertex still crosses each tet once, in order.
-const vec3 tetTieU1 = vec3(0.5773503, 0.3812141, 0.7218734);
-const vec3 tetTieU2 = vec3(-0.2236068, 0.8944272, 0.3872983);
-const vec3 tetTieU3 = vec3(0.6324555, -0.3162278, 0.7071068);
-
-float tetNorm1(vec3 v)
-{
-  return abs(v.x) + abs(v.y) + abs(v.z);
-}
+// A fixed generic direction in the projection plane for the last tie-break
+// (see tetSide).
+const vec2 tetTieU3 = vec2(0.6, 0.8);
 
 void tetSetRay(vec3 origin, vec3 direction)
 {
   rayO = origin;
   rayD = direction;
-  rayM = cross(rayO, rayD);
   rayInvDD = 1.0 / dot(rayD, rayD);
-  rayTie1 = cross(tetTieU1, rayD);
-  rayTie2 = cross(tetTieU2, rayD);
-  rayTie3 = cross(rayD, tetTieU3);
-  rayTie3O = dot(rayO, rayTie3);
-  rayNorms = vec2(tetNorm1(rayD), tetNorm1(rayM));
+  vec3 n = rayD * inversesqrt(dot(rayD, rayD));
+  vec3 helper = abs(n.x) < 0.6 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0);
+  rayE1 = normalize(cross(n, helper));
+  rayE2 = cross(n, rayE1);
+  rayScale = abs(rayO.x) + abs(rayO.y) + abs(rayO.z) + 1.0;
 }
 
-// A vertex with everything a side test needs from it, computed once per
-// vertex rather than once per edge: the side of the ray against edge
-// u -> v is dot(v.p, u.w) + v.m - u.m.
+// A vertex as the side tests see it.
 struct TetVertex
 {
   int id;
-  vec3 p;
-  vec3 w;  // cross(rayD, p)
-  float m; // dot(p, rayM)
+  vec2 q;  // projection onto the plane through O perpendicular to D
   float s; // scalar
-  float t; // ray parameter of p's projection on the ray
-  vec3 k;  // p against rayTie1..3 (the tie-break's per-vertex terms)
-  float n; // |p|_1
+  float t; // ray parameter of the vertex's projection on the ray
 };
 
 // The vertex `id` of `tet`; its scalar is the tet's own for cell scalars.
@@ -115,45 +100,50 @@ TetVertex tetVertex(int id, int tet)
 {
   TetVertex v;
   v.id = id;
-  v.p = tetPoint(id);
-  v.w = cross(rayD, v.p);
-  v.m = dot(v.p, rayM);
+  vec3 r = tetPoint(id) - rayO;
+  v.q = vec2(dot(r, rayE1), dot(r, rayE2));
 #ifdef TET_CELL_SCALARS
   v.s = tetScalar(tet);
 #else
   v.s = tetScalar(id);
 #endif
-  v.t = dot(v.p - rayO, rayD) * rayInvDD;
-  v.k = vec3(dot(v.p, rayTie1), dot(v.p, rayTie2), dot(v.p, rayTie3));
-  v.n = tetNorm1(v.p);
+  v.t = dot(r, rayD) * rayInvDD;
   return v;
 }
 
 // Side of the ray against edge u -> v, never 0.  Each edge is evaluated in
 // one canonical direction (lower id first), so the tets around an edge
-// agree bit for bit; an exact 0 takes the perturbed sign.  Rounding can
-// still hand the tets around an edge that a ray runs along signs no line
-// has, and the walk circles the edge without moving on; a ray that does
-// (tetRelaxed) counts values within float rounding of 0 (a bound on the
-// error of its terms) as 0 too.  Not from the start: on real meshes a small
-// but true sign must win.
+// agree bit for bit; an exact 0 takes the sign of a ray moved by an
+// infinitesimal amount (simulation of simplicity): its origin along rayE1,
+// then rayE2, then its direction tilted along tetTieU3.  Every tet around
+// the edge sees the same sign, and the signs of all edges belong to one
+// real (moved) line, so a ray along an edge or through a vertex still
+// crosses each tet once, in order.  Rounding can still hand the tets around
+// an edge that a ray runs along signs no line has, and the walk circles the
+// edge without moving on; a ray that does (tetRelaxed) counts values within
+// float rounding of 0 (a bound on the error of its terms) as 0 too.  Not
+// from the start: on real meshes a small but true sign must win.
 float tetSide(TetVertex u, TetVertex v)
 {
   bool forward = u.id < v.id;
-  float s = forward ? dot(v.p, u.w) + v.m - u.m : -(dot(u.p, v.w) + u.m - v.m);
+  vec2 lo = forward ? u.q : v.q;
+  vec2 hi = forward ? v.q : u.q;
+  float c = lo.x * hi.y - lo.y * hi.x;
+  float s = forward ? c : -c;
+  vec2 au = abs(u.q);
+  vec2 av = abs(v.q);
   bool zero = s == 0.0 ||
     (tetRelaxed > 0.0 &&
-      abs(s) <= 4.0e-7 * (rayNorms.x * u.n * v.n + rayNorms.y * (u.n + v.n)));
-  // The perturbed sign, oriented u -> v.  Each term is exactly
-  // antisymmetric in u and v (differences of per-vertex terms, or one times
-  // a symmetric sum), so both directions of an edge get opposite signs.
-  // First two: moving the origin along tetTieU1, then tetTieU2.  Both are 0
-  // only for an edge parallel to the ray; the third, moving the direction
-  // along tetTieU3, is then (for such an edge) the sign of
-  // dot(v - u, D) dot(cross(u - O, D), tetTieU3).
-  float tie = v.k.x - u.k.x;
-  tie = tie != 0.0 ? tie : v.k.y - u.k.y;
-  tie = tie != 0.0 ? tie : (v.t - u.t) * (u.k.z + v.k.z - 2.0 * rayTie3O);
+      abs(s) <= 4.0e-7 * (au.x * av.y + au.y * av.x + rayScale * (au.x + au.y + av.x + av.y)));
+  // The perturbed sign, oriented u -> v; each term is exactly antisymmetric
+  // in u and v.  Moving the origin by d changes the cross product by
+  // cross(d, u - v): along rayE1 that is u.y - v.y, along rayE2 v.x - u.x.
+  // Both are 0 only when u and v project to one point P; tilting the
+  // direction then moves each projection by its depth, which gives
+  // (v.t - u.t) cross(U3, P).
+  float tie = u.q.y - v.q.y;
+  tie = tie != 0.0 ? tie : v.q.x - u.q.x;
+  tie = tie != 0.0 ? tie : (v.t - u.t) * (tetTieU3.x * u.q.y - tetTieU3.y * u.q.x);
   // A ray on the edge's own line: a fixed sign for the canonical direction.
   tie = tie != 0.0 ? tie : (forward ? 1.0 : -1.0);
   return zero ? (tie < 0.0 ? -1.0e-30 : 1.0e-30) : s;

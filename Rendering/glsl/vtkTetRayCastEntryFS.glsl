@@ -47,8 +47,9 @@ void main()
   {
     discard; // misses the face, or leaves through it
   }
-  vec3 n = cross(b.p - a.p, c.p - a.p); // outward
-  float t = dot(n, a.p - rayO) / dot(n, rayD);
+  vec3 pa = tetPoint(f.y);
+  vec3 n = cross(tetPoint(f.z) - pa, tetPoint(f.w) - pa); // outward
+  float t = dot(n, pa - rayO) / dot(n, rayD);
   if (!(t > state.x) || t >= tetOpaqueT(gl_FragCoord.xy, rayW))
   {
     discard;
