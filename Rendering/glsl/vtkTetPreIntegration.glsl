@@ -41,7 +41,17 @@ float tetLookupPsi(float d0, float d1)
 {
   vec2 gamma = vec2(d0, d1) / (1.0 + vec2(d0, d1));
   vec2 x = clamp(gamma * tetPsiScale, 0.0, tetPsiSize - 1.0);
-  return textureLod(tetPsiTable, (x + 0.5) / tetPsiSize, 0.0).r;
+  return textureLod(tetPsiTable, (x + 0.5) * (1.0 / tetPsiSize), 0.0).r;
+}
+
+// Composite one piece within a TF interval, colour running linearly from cu
+// to cv and optical depth from du to dv, onto acc.
+void tetCompositeInterval(vec3 cu, vec3 cv, float du, float dv, inout vec4 acc)
+{
+  float t = exp(-0.5 * (du + dv));
+  vec3 e = cu - cv * t + (cv - cu) * tetLookupPsi(du, dv);
+  float remaining = 1.0 - acc.a;
+  acc += vec4(remaining * e, remaining * (1.0 - t));
 }
 
 // Composite the segment whose scalar runs linearly from sf to sb over world
@@ -89,12 +99,7 @@ void tetIntegrateSegment(float sf, float sb, float len, inout vec4 acc, inout in
     du *= f;
     dv = split ? max(a.z + xv * a.w, 0.0) * l * f : dv;
     last = last && !split;
-    vec3 cu = c.rgb + xu * dc.rgb;
-    vec3 cv = c.rgb + xv * dc.rgb;
-    float t = exp(-0.5 * (du + dv));
-    vec3 e = cu - cv * t + (cv - cu) * tetLookupPsi(du, dv);
-    float remaining = 1.0 - acc.a;
-    acc += vec4(remaining * e, remaining * (1.0 - t));
+    tetCompositeInterval(c.rgb + xu * dc.rgb, c.rgb + xv * dc.rgb, du, dv, acc);
     if (last || 1.0 - acc.a < 1.0e-6)
     {
       break;
@@ -104,6 +109,60 @@ void tetIntegrateSegment(float sf, float sb, float len, inout vec4 acc, inout in
     r = r1;
   }
   interval = j;
+}
+
+// The walk's form of tetIntegrateSegment, without its loop: composites only
+// the first piece of the segment from (tIn, sIn) to (tOut, sOut) that lies
+// in one TF interval, clipped to [0, tEnd] (ray parameters; lengthScale
+// turns them into world length), and returns where that piece ends (t, s)
+// and whether it reached tOut.  The walk calls it again from there (same
+// tet) until it does: a TF node crossed, a piece too thick for the table
+// cut at its depth limit, or a scalar outside `interval` (which then moves
+// one towards it, compositing nothing).  Node crossings are rare, and on a
+// software rasterizer a loop inside the walk's loop costs its full body on
+// every step, crossing or not.
+vec3 tetCompositePiece(float tIn, float sIn, float tOut, float sOut, float tEnd,
+  float lengthScale, inout vec4 acc, inout int interval)
+{
+  if (tetTFIntervalCount <= 0)
+  {
+    return vec3(tOut, sOut, 1.0);
+  }
+  int j = clamp(interval, 0, tetTFIntervalCount - 1);
+  vec4 a = texelFetch(tetTFIntervals, 3 * j);
+  bool seek = sIn < a.x || sIn > a.y;
+  bool up = sOut >= sIn;
+  float node = up ? a.y : a.x;
+  bool crosses = up ? sOut > a.y : sOut < a.x;
+  // The piece: to the node, or all of the rest.
+  float tQ = crosses ? mix(tIn, tOut, (node - sIn) / (sOut - sIn)) : tOut;
+  float sQ = crosses ? node : sOut;
+  float t0 = max(tIn, 0.0);
+  float t1 = min(tQ, tEnd);
+  bool integrate = !seek && t1 > t0;
+  float span = tQ - tIn;
+  float inv = span > 0.0 ? 1.0 / span : 0.0;
+  float x0 = mix(sIn, sQ, (t0 - tIn) * inv) - a.x;
+  float x1 = (span > 0.0 ? mix(sIn, sQ, (t1 - tIn) * inv) : sQ) - a.x;
+  float l = integrate ? (t1 - t0) * lengthScale : 0.0;
+  float d0 = max(a.z + x0 * a.w, 0.0) * l;
+  float d1 = max(a.z + x1 * a.w, 0.0) * l;
+  // A piece too thick for the table: its first part only (nearly opaque,
+  // so the ray ends right after it).
+  float dmax = max(d0, d1);
+  bool split = dmax > tetMaxPieceDepth;
+  float g = split ? tetMaxPieceDepth / dmax : 1.0;
+  x1 = split ? mix(x0, x1, g) : x1;
+  d0 *= g;
+  d1 = split ? max(a.z + x1 * a.w, 0.0) * l * g : d1;
+  vec4 c = texelFetch(tetTFIntervals, 3 * j + 1);
+  vec4 dc = texelFetch(tetTFIntervals, 3 * j + 2);
+  tetCompositeInterval(c.rgb + x0 * dc.rgb, c.rgb + x1 * dc.rgb, d0, d1, acc);
+  tQ = split ? mix(t0, t1, g) : tQ;
+  sQ = split ? x1 + a.x : sQ;
+  interval = seek ? j + (sIn < a.x ? -1 : 1) : (crosses && !split ? j + (up ? 1 : -1) : j);
+  bool reached = !seek && !crosses && !split;
+  return seek ? vec3(tIn, sIn, 0.0) : vec3(tQ, sQ, reached ? 1.0 : 0.0);
 }
 
 // The colour and opacity maximum intensity projection shows for scalar s.

@@ -139,13 +139,16 @@ void main()
 #endif
 
   float smax = state.y;
-  float steps = state.z;
+  float steps = state.z + 1.0; // this tet
   float resume = 2.0;
   bool done = false;
-  int stuck = 0; // steps in a row that did not move along the ray
-  for (int step = 0; step < tetMaxSteps; ++step)
+  int stuck = 0;  // steps in a row that did not move along the ray
+  int walked = 1; // tets this pass, against tetMaxSteps
+  // Each iteration composites one piece of the current tet's segment (see
+  // tetCompositePiece); most reach the exit face, and the walk steps on.
+  int pieces = 4 * tetMaxSteps + 4 * tetTFIntervalCount;
+  for (int iteration = 0; iteration < pieces; ++iteration)
   {
-    steps += 1.0;
     int xorIds;
     ivec4 nb;
     tetTopology(tet, xorIds, nb);
@@ -168,11 +171,9 @@ void main()
     vec3 wn = exitAB ? vec3(-qb, qa, wc) : (exitBC ? vec3(wa, -qc, qb) : vec3(qc, wb, -qa));
     vec3 lx = max(wn, 0.0);
     float lxs = lx.x + lx.y + lx.z;
-    lx = lxs > 0.0 ? lx / lxs : vec3(1.0 / 3.0);
+    lx = lxs > 0.0 ? lx * (1.0 / lxs) : vec3(1.0 / 3.0); // one division, not three
     vec3 exitT = vec3(exitBC ? d.t : a.t, exitCA ? d.t : b.t, exitAB ? d.t : c.t);
     float tOut = max(tIn, dot(lx, exitT));
-    stuck = tOut > tIn ? 0 : stuck + 1;
-    tetRelaxed = stuck > 32 ? 1.0 : tetRelaxed;
 #ifdef TET_CELL_SCALARS
     float sOut = sIn;
     bool missing = !(sIn < tetMissingScalar);
@@ -181,58 +182,55 @@ void main()
     bool missing = !(max(max(a.s, b.s), max(c.s, d.s)) < tetMissingScalar);
 #endif
 
-    // The part of this tet's segment between the near plane and tEnd.
+    // (t, s) where this iteration's piece ends, and whether that is tOut.
+#ifdef TET_MAXIMUM_INTENSITY
+    vec3 piece = vec3(tOut, sOut, 1.0);
     float t0 = max(tIn, 0.0);
     float t1 = min(tOut, tEnd);
     if (t1 > t0 && !missing)
     {
       float span = tOut - tIn;
       float inv = span > 0.0 ? 1.0 / span : 0.0;
-      float f0 = (t0 - tIn) * inv;
-      float f1 = span > 0.0 ? (t1 - tIn) * inv : 1.0;
-      float s0c = mix(sIn, sOut, f0);
-      float s1c = mix(sIn, sOut, f1);
-#ifdef TET_MAXIMUM_INTENSITY
+      float s0c = mix(sIn, sOut, (t0 - tIn) * inv);
+      float s1c = span > 0.0 ? mix(sIn, sOut, (t1 - tIn) * inv) : sOut;
       smax = max(smax, max(s0c, s1c));
-#else
-      tetIntegrateSegment(s0c, s1c, (t1 - t0) * lengthScale, acc, interval);
-#endif
     }
-#ifdef TET_MAXIMUM_INTENSITY
-    if (tOut >= tEnd)
+    bool finish = piece.x >= tEnd;
 #else
-    if (tOut >= tEnd || acc.a >= tetOpacityThreshold)
+    vec3 piece = missing ? vec3(tOut, sOut, 1.0)
+                         : tetCompositePiece(tIn, sIn, tOut, sOut, tEnd, lengthScale, acc, interval);
+    bool finish = piece.x >= tEnd || acc.a >= tetOpacityThreshold;
 #endif
-    {
-      done = true;
-      break;
-    }
-
-    // Step into the neighbour across the exit face.
+    bool sameTet = !finish && piece.z < 0.5;
+    bool advance = !finish && !sameTet;
     int rank = int(a.id < dropped) + int(b.id < dropped) + int(c.id < dropped) + int(d.id < dropped);
     int next = rank == 0 ? nb.x : (rank == 1 ? nb.y : (rank == 2 ? nb.z : nb.w));
-    if (next < 0)
+    bool leave = advance && next < 0;
+    bool limit = advance && !leave && walked >= tetMaxSteps;
+    bool move = advance && !leave && !limit;
+    stuck = advance ? (tOut > tIn ? 0 : stuck + 1) : stuck;
+    tetRelaxed = stuck > 32 ? 1.0 : tetRelaxed;
+    resume = leave ? max(tOut - tetPeelTolerance, tEntryFace) : resume;
+    walked += move ? 1 : 0;
+    steps += move ? 1.0 : 0.0;
+    tet = move ? next : tet;
+    a = move && exitBC ? d : a;
+    b = move && exitCA ? d : b;
+    c = move && exitAB ? d : c;
+    wa = move ? wn.x : wa;
+    wb = move ? wn.y : wb;
+    wc = move ? wn.z : wc;
+    tIn = move ? tOut : (sameTet ? piece.x : tIn);
+#ifdef TET_CELL_SCALARS
+    sIn = move ? tetScalar(tet) : (sameTet ? piece.y : sIn);
+#else
+    sIn = move ? sOut : (sameTet ? piece.y : sIn);
+#endif
+    if (finish || leave || limit)
     {
-      // Left the mesh: the next peel takes the nearest entry face beyond
-      // this exit, less a tolerance so that a face lying exactly on the exit
-      // face (a seam of duplicated points) counts, but always beyond this
-      // walk's own entry face, so every peel moves on and the loop ends.
-      resume = max(tOut - tetPeelTolerance, tEntryFace);
+      done = finish;
       break;
     }
-    tet = next;
-    a = exitBC ? d : a;
-    b = exitCA ? d : b;
-    c = exitAB ? d : c;
-    wa = wn.x;
-    wb = wn.y;
-    wc = wn.z;
-    tIn = tOut;
-#ifdef TET_CELL_SCALARS
-    sIn = tetScalar(tet);
-#else
-    sIn = sOut;
-#endif
   }
   // A ray still walking after tetMaxSteps (a malformed mesh) ends here.
   gl_FragData[0] = acc;
