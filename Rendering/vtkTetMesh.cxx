@@ -165,6 +165,8 @@ bool vtkTetMesh::Fail(const std::string& message)
   this->Tets.clear();
   this->Neighbors.clear();
   this->BoundaryFaces.clear();
+  this->HullFaces.clear();
+  this->NumberOfHullFaces = 0;
   this->TetCells.clear();
   this->Modified();
   return false;
@@ -425,6 +427,8 @@ bool vtkTetMesh::Build(vtkDataSet* input)
 
   this->ReportProgress(0.7);
   this->BuildAdjacency();
+  this->ReportProgress(0.9);
+  this->FindHullFaces();
   this->ReportProgress(1.0);
   this->Modified();
   return true;
@@ -479,6 +483,127 @@ void vtkTetMesh::BuildAdjacency()
       {
         this->BoundaryFaces.push_back(static_cast<int>(4 * t + f));
       }
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkTetMesh::FindHullFaces()
+{
+  const size_t numFaces = this->BoundaryFaces.size();
+  this->HullFaces.assign(numFaces, 0);
+  this->NumberOfHullFaces = 0;
+  // The hull's vertices are boundary vertices: only those are tested, binned
+  // in a grid whose cells are skipped whole when their box lies behind the
+  // plane.  A face on the hull still visits every cell in front of its
+  // plane's neighbourhood; one inside the hull stops at the first point in
+  // front, which is usually near.
+  std::vector<int> ids;
+  ids.reserve(3 * numFaces);
+  for (int bf : this->BoundaryFaces)
+  {
+    for (int v : this->GetFaceVertices(bf / 4, bf % 4))
+    {
+      ids.push_back(v);
+    }
+  }
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  if (ids.empty())
+  {
+    return;
+  }
+  auto point = [this](int v) {
+    return glm::dvec3(this->Points[3 * v], this->Points[3 * v + 1], this->Points[3 * v + 2]);
+  };
+  glm::dvec3 lo = point(ids[0]);
+  glm::dvec3 hi = lo;
+  for (int v : ids)
+  {
+    lo = glm::min(lo, point(v));
+    hi = glm::max(hi, point(v));
+  }
+  const double size = std::max(glm::length(hi - lo), std::numeric_limits<double>::min());
+  const int cellsPerAxis = std::max(1,
+    std::min(16, static_cast<int>(std::cbrt(static_cast<double>(ids.size()) / 16.0))));
+  const int numCells = cellsPerAxis * cellsPerAxis * cellsPerAxis;
+  // Past this much work the classification would cost more than it saves:
+  // no face is marked, which only means rays leaving the mesh look further.
+  if (static_cast<double>(numFaces) * numCells > 4.0e8)
+  {
+    return;
+  }
+  const glm::dvec3 extent = glm::max(hi - lo, glm::dvec3(1e-300));
+  auto cellOf = [&](const glm::dvec3& p) {
+    glm::ivec3 c(glm::clamp(glm::dvec3(cellsPerAxis) * (p - lo) / extent, glm::dvec3(0.0),
+      glm::dvec3(cellsPerAxis - 1)));
+    return (c.z * cellsPerAxis + c.y) * cellsPerAxis + c.x;
+  };
+  // Points by cell (counting sort), and each cell's box.
+  std::vector<int> start(numCells + 1, 0);
+  for (int v : ids)
+  {
+    ++start[cellOf(point(v)) + 1];
+  }
+  for (int c = 0; c < numCells; ++c)
+  {
+    start[c + 1] += start[c];
+  }
+  std::vector<glm::dvec3> sorted(ids.size());
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  std::vector<glm::dvec3> boxLo(numCells, glm::dvec3(std::numeric_limits<double>::max()));
+  std::vector<glm::dvec3> boxHi(numCells, glm::dvec3(-std::numeric_limits<double>::max()));
+  for (int v : ids)
+  {
+    const glm::dvec3 p = point(v);
+    const int c = cellOf(p);
+    sorted[fill[c]++] = p;
+    boxLo[c] = glm::min(boxLo[c], p);
+    boxHi[c] = glm::max(boxHi[c], p);
+  }
+  std::vector<int> occupied;
+  for (int c = 0; c < numCells; ++c)
+  {
+    if (start[c + 1] > start[c])
+    {
+      occupied.push_back(c);
+    }
+  }
+  for (size_t i = 0; i < numFaces; ++i)
+  {
+    const std::array<int, 3> f =
+      this->GetFaceVertices(this->BoundaryFaces[i] / 4, this->BoundaryFaces[i] % 4);
+    const glm::dvec3 a = point(f[0]);
+    const glm::dvec3 n = glm::cross(point(f[1]) - a, point(f[2]) - a); // outward
+    const double length = glm::length(n);
+    if (!(length > 0.0))
+    {
+      continue;
+    }
+    const double limit = glm::dot(n, a) + 1e-9 * size * length;
+    bool onHull = true;
+    for (size_t k = 0; k < occupied.size() && onHull; ++k)
+    {
+      const int c = occupied[k];
+      const glm::dvec3 centre = 0.5 * (boxLo[c] + boxHi[c]);
+      const glm::dvec3 half = 0.5 * (boxHi[c] - boxLo[c]);
+      if (glm::dot(n, centre) + glm::dot(glm::abs(n), half) <= limit)
+      {
+        continue;
+      }
+      for (int j = start[c]; j < start[c + 1]; ++j)
+      {
+        if (glm::dot(n, sorted[j]) > limit)
+        {
+          onHull = false;
+          break;
+        }
+      }
+    }
+    if (onHull)
+    {
+      this->HullFaces[i] = 1;
+      ++this->NumberOfHullFaces;
     }
   }
 }
@@ -558,6 +683,7 @@ void vtkTetMesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Points: " << this->GetNumberOfPoints() << "\n";
   os << indent << "Tets: " << this->GetNumberOfTets() << "\n";
   os << indent << "BoundaryFaces: " << this->BoundaryFaces.size() << "\n";
+  os << indent << "HullFaces: " << this->NumberOfHullFaces << "\n";
   os << indent << "SplitCells: " << this->NumberOfSplitCells << "\n";
   os << indent << "IgnoredCells: " << this->NumberOfIgnoredCells << "\n";
   os << indent << "DegenerateTets: " << this->NumberOfDegenerateTets << "\n";

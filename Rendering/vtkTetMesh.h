@@ -8,7 +8,9 @@
  *    counted; zero-volume and invalid ones are dropped and counted),
  *  - the face adjacency: for tet t, Neighbor(t, i) is the tet across the face
  *    opposite vertex i, or -1 on the boundary,
- *  - the boundary faces, each as tet * 4 + face.
+ *  - the boundary faces, each as tet * 4 + face, and which of them lie on
+ *    the mesh's convex hull (a ray that leaves through one of those can
+ *    never come back in).
  *
  * Cells that are not tetrahedra are split with vtkDataSetTriangleFilter
  * (which keeps the point and cell data); 0D, 1D and 2D cells are ignored and
@@ -104,6 +106,13 @@ public:
   const std::vector<std::array<int, 4>>& GetNeighbors() const { return this->Neighbors; }
   /** Boundary faces, each encoded as tet * 4 + face. */
   const std::vector<int>& GetBoundaryFaces() const { return this->BoundaryFaces; }
+  /**
+   * Per boundary face (in GetBoundaryFaces() order), 1 where all points of
+   * the mesh lie behind the face's plane (within 1e-9 of the mesh's size):
+   * the face is on the convex hull.  0 for the others, and for all of them
+   * on meshes too large to classify quickly (see FindHullFaces()).
+   */
+  const std::vector<unsigned char>& GetHullFaces() const { return this->HullFaces; }
   /** The cell of GetPreparedGrid() each tet comes from. */
   const std::vector<vtkIdType>& GetTetCells() const { return this->TetCells; }
   /** The point each point was merged into (identity unless merging). */
@@ -130,6 +139,7 @@ public:
   {
     return static_cast<vtkIdType>(this->BoundaryFaces.size());
   }
+  vtkIdType GetNumberOfHullFaces() const { return this->NumberOfHullFaces; }
   ///@}
 
   /** Bounds of the points used by tets: xmin xmax ymin ymax zmin zmax. */
@@ -150,6 +160,7 @@ protected:
   void ReportProgress(double fraction);
   void ForwardProgress(vtkAlgorithm* filter);
   void BuildAdjacency();
+  void FindHullFaces();
   bool TetContains(vtkIdType t, const double p[3], double tolerance) const;
 
   bool MergeDuplicatePoints = false;
@@ -161,6 +172,7 @@ protected:
   std::vector<std::array<int, 4>> Tets;
   std::vector<std::array<int, 4>> Neighbors;
   std::vector<int> BoundaryFaces;
+  std::vector<unsigned char> HullFaces;
   std::vector<vtkIdType> TetCells;
   std::vector<int> PointMap;
   double Bounds[6] = { 0, -1, 0, -1, 0, -1 };
@@ -173,6 +185,7 @@ protected:
   vtkIdType NumberOfInvertedTets = 0;
   vtkIdType NumberOfNonManifoldFaces = 0;
   vtkIdType NumberOfMergedPoints = 0;
+  vtkIdType NumberOfHullFaces = 0;
 
 private:
   vtkTetMesh(const vtkTetMesh&) = delete;

@@ -64,11 +64,21 @@ bool vtkTetMeshBuffers::UploadGeometry(
   if (layout & WALK)
   {
     const auto& nbrs = mesh->GetNeighbors();
+    // Across a boundary face: -1, or -2 where the face is on the convex hull
+    // (a ray that leaves there is done; see the walk shader).
+    std::vector<unsigned char> hullSides(numTets, 0); // bit f: face f on the hull
+    const auto& faces = mesh->GetBoundaryFaces();
+    const auto& hull = mesh->GetHullFaces();
+    for (size_t i = 0; i < faces.size() && i < hull.size(); ++i)
+    {
+      hullSides[faces[i] / 4] |= static_cast<unsigned char>(hull[i] << (faces[i] % 4));
+    }
     // Below 2^24 points and tets, each of the four neighbour ids takes 24
-    // bits and the top bytes carry the XOR of the vertex ids: the whole
-    // topology of a tet is one 16-byte texel, one fetch per step.
+    // bits (2^24 - 1 and - 2 standing for -1 and -2) and the top bytes carry
+    // the XOR of the vertex ids: the whole topology of a tet is one 16-byte
+    // texel, one fetch per step.
     const int limit = 1 << 24;
-    this->TopologyPacked = mesh->GetNumberOfPoints() < limit && numTets < size_t(limit - 1);
+    this->TopologyPacked = mesh->GetNumberOfPoints() < limit && numTets < size_t(limit - 2);
     std::vector<int> xors(this->TopologyPacked ? 0 : numTets);
     std::vector<std::array<int, 4>> sortedNeighbors(numTets);
     for (size_t t = 0; t < numTets; ++t)
@@ -81,9 +91,10 @@ bool vtkTetMeshBuffers::UploadGeometry(
       std::sort(order.begin(), order.end(), [&v](int i, int j) { return v[i] < v[j]; });
       for (int k = 0; k < 4; ++k)
       {
-        const int n = nbrs[t][order[k]];
+        const int n = nbrs[t][order[k]] >= 0 ? nbrs[t][order[k]]
+                                              : ((hullSides[t] >> order[k]) & 1 ? -2 : -1);
         sortedNeighbors[t][k] = this->TopologyPacked
-          ? ((n < 0 ? limit - 1 : n) | (((x >> (8 * k)) & 0xFF) << 24))
+          ? ((n < 0 ? limit + n : n) | (((x >> (8 * k)) & 0xFF) << 24))
           : n;
       }
       if (!this->TopologyPacked)

@@ -11,7 +11,8 @@
 // still costs both sides in every step.
 //TET::Common
 //TET::PreIntegration
-uniform isamplerBuffer tetNeighbors; // neighbour opposite each vertex, ascending ids
+uniform isamplerBuffer tetNeighbors; // neighbour opposite each vertex, ascending ids;
+                                     // -1 boundary, -2 boundary on the convex hull
 #ifndef TET_PACKED_TOPOLOGY
 uniform isamplerBuffer tetXor;       // XOR of the four vertex ids per tet
 #endif
@@ -38,8 +39,8 @@ void tetTopology(int tet, out int xorIds, out ivec4 neighbors)
   ivec4 bytes = (t >> 24) & 0xFF;
   xorIds = bytes.x | (bytes.y << 8) | (bytes.z << 16);
   ivec4 n = t & 0xFFFFFF;
-  neighbors = ivec4(n.x == 0xFFFFFF ? -1 : n.x, n.y == 0xFFFFFF ? -1 : n.y,
-    n.z == 0xFFFFFF ? -1 : n.z, n.w == 0xFFFFFF ? -1 : n.w);
+  // 2^24 - 1 and 2^24 - 2 stand for -1 and -2 (vtkTetMeshBuffers).
+  neighbors = n - ivec4(greaterThanEqual(n, ivec4(0xFFFFFE))) * 0x1000000;
 #else
   xorIds = texelFetch(tetXor, tet).r;
   neighbors = texelFetch(tetNeighbors, tet);
@@ -210,7 +211,12 @@ void main()
     bool move = advance && !leave && !limit;
     stuck = advance ? (tOut > tIn ? 0 : stuck + 1) : stuck;
     tetRelaxed = stuck > 32 ? 1.0 : tetRelaxed;
-    resume = leave ? max(tOut - tetPeelTolerance, tEntryFace) : resume;
+    // Left the mesh: the next peel takes the nearest entry face beyond this
+    // exit, less a tolerance so that a face lying exactly on the exit face
+    // (a seam of duplicated points) counts, but always beyond this walk's
+    // own entry face, so every peel moves on and the loop ends.  A ray that
+    // leaves through a face on the convex hull never comes back: done.
+    resume = leave && next != -2 ? max(tOut - tetPeelTolerance, tEntryFace) : resume;
     walked += move ? 1 : 0;
     steps += move ? 1.0 : 0.0;
     tet = move ? next : tet;

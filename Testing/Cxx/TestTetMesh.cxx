@@ -12,6 +12,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <cstdlib>
 #include <iostream>
 #include <map>
@@ -99,6 +100,40 @@ void CheckStructure(vtkTetMesh* mesh, const std::string& name)
     }
   }
   CheckEqual<vtkIdType>(boundary, mesh->GetNumberOfBoundaryFaces(), name + " boundary list");
+
+  // Hull faces, by brute force: all boundary vertices behind the plane.
+  const auto& faces = mesh->GetBoundaryFaces();
+  const auto& hull = mesh->GetHullFaces();
+  CheckEqual(hull.size(), faces.size(), name + " hull flags per boundary face");
+  std::set<int> ids;
+  for (int bf : faces)
+  {
+    for (int v : mesh->GetFaceVertices(bf / 4, bf % 4))
+    {
+      ids.insert(v);
+    }
+  }
+  const double* b = mesh->GetBounds();
+  const double size =
+    glm::length(glm::dvec3(b[1] - b[0], b[3] - b[2], b[5] - b[4]));
+  auto point = [&pts](int v) { return glm::dvec3(pts[3 * v], pts[3 * v + 1], pts[3 * v + 2]); };
+  vtkIdType onHull = 0, wrong = 0;
+  for (size_t i = 0; i < faces.size() && i < hull.size(); ++i)
+  {
+    const auto fv = mesh->GetFaceVertices(faces[i] / 4, faces[i] % 4);
+    const glm::dvec3 a = point(fv[0]);
+    const glm::dvec3 n = glm::cross(point(fv[1]) - a, point(fv[2]) - a);
+    const double limit = glm::dot(n, a) + 1e-9 * size * glm::length(n);
+    bool behind = glm::length(n) > 0.0;
+    for (auto it = ids.begin(); behind && it != ids.end(); ++it)
+    {
+      behind = glm::dot(n, point(*it)) <= limit;
+    }
+    onHull += behind ? 1 : 0;
+    wrong += (hull[i] != 0) != behind ? 1 : 0;
+  }
+  CheckEqual<vtkIdType>(wrong, 0, name + " hull flags that brute force disagrees with");
+  CheckEqual<vtkIdType>(onHull, mesh->GetNumberOfHullFaces(), name + " hull face count");
 }
 }
 
@@ -109,10 +144,10 @@ int TestTetMesh(int argc, char* argv[])
   struct Expected
   {
     const char* Name;
-    vtkIdType Points, Tets, Boundary;
+    vtkIdType Points, Tets, Boundary, Hull;
   };
-  const Expected real[] = { { "lox", 109744, 513375, 27676 }, { "spx", 2896, 12936, 2760 },
-    { "post", 2288, 8750, 1980 } };
+  const Expected real[] = { { "lox", 109744, 513375, 27676, 16650 },
+    { "spx", 2896, 12936, 2760, 834 }, { "post", 2288, 8750, 1980, 1350 } };
   for (const Expected& e : real)
   {
     vtkSmartPointer<vtkDataSet> data = tetvolume_test::LoadDataset(dir, e.Name);
@@ -121,6 +156,7 @@ int TestTetMesh(int argc, char* argv[])
     CheckEqual(mesh->GetNumberOfPoints(), e.Points, std::string(e.Name) + " points");
     CheckEqual(mesh->GetNumberOfTets(), e.Tets, std::string(e.Name) + " tets");
     CheckEqual(mesh->GetNumberOfBoundaryFaces(), e.Boundary, std::string(e.Name) + " boundary");
+    CheckEqual(mesh->GetNumberOfHullFaces(), e.Hull, std::string(e.Name) + " hull faces");
     CheckEqual<vtkIdType>(mesh->GetNumberOfNonManifoldFaces(), 0, std::string(e.Name) + " non-manifold");
     CheckEqual<vtkIdType>(mesh->GetNumberOfDegenerateTets(), 0, std::string(e.Name) + " degenerate");
     CheckStructure(mesh, e.Name);
@@ -142,7 +178,53 @@ int TestTetMesh(int argc, char* argv[])
     CheckEqual<vtkIdType>(mesh->GetNumberOfTets(), 187395 - 77, "bluntfin tets kept");
     CheckEqual<vtkIdType>(mesh->GetNumberOfDegenerateTets(), 77, "bluntfin dropped");
     CheckEqual<vtkIdType>(mesh->GetNumberOfBoundaryFaces(), 13514, "bluntfin boundary");
+    CheckEqual<vtkIdType>(mesh->GetNumberOfHullFaces(), 11020, "bluntfin hull faces");
     CheckStructure(mesh, "bluntfin");
+  }
+
+  // An L of three unit cubes, each split into the 6 tets of its main
+  // diagonal (conforming across cubes).  Its 14 boundary squares are 28
+  // triangles; the two squares in the inner corner (x = 1 and y = 1 there)
+  // are off the convex hull, the other 24 triangles on it.
+  {
+    vtkNew<vtkPoints> pts;
+    std::map<std::array<int, 3>, vtkIdType> ids;
+    auto id = [&](std::array<int, 3> q) {
+      auto it = ids.find(q);
+      if (it != ids.end())
+      {
+        return it->second;
+      }
+      const vtkIdType n = pts->InsertNextPoint(q[0], q[1], q[2]);
+      ids[q] = n;
+      return n;
+    };
+    vtkNew<vtkUnstructuredGrid> grid;
+    grid->SetPoints(pts);
+    const int axes[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 },
+      { 2, 1, 0 } };
+    for (const auto& cube : { std::array<int, 3>{ 0, 0, 0 }, std::array<int, 3>{ 1, 0, 0 },
+           std::array<int, 3>{ 0, 1, 0 } })
+    {
+      for (const auto& order : axes)
+      {
+        std::array<int, 3> q = cube;
+        vtkIdType tet[4];
+        tet[0] = id(q);
+        for (int k = 0; k < 3; ++k)
+        {
+          ++q[order[k]];
+          tet[k + 1] = id(q);
+        }
+        grid->InsertNextCell(VTK_TETRA, 4, tet);
+      }
+    }
+    vtkNew<vtkTetMesh> mesh;
+    Check(mesh->Build(grid), "L of cubes builds");
+    CheckEqual<vtkIdType>(mesh->GetNumberOfTets(), 18, "L of cubes tets");
+    CheckEqual<vtkIdType>(mesh->GetNumberOfBoundaryFaces(), 28, "L of cubes boundary");
+    CheckEqual<vtkIdType>(mesh->GetNumberOfHullFaces(), 24, "L of cubes hull faces");
+    CheckStructure(mesh, "L of cubes");
   }
 
   // Hand-made cases: an inverted tet, a zero-volume tet, a non-manifold face
