@@ -5,6 +5,7 @@ set(tetvolume_shaders
   glsl/vtkTetRayCastEntryVS.glsl
   glsl/vtkTetRayCastEntryFS.glsl
   glsl/vtkTetRayCastWalkFS.glsl
+  glsl/vtkTetRayCastMaskFS.glsl
   glsl/vtkTetCompositeFS.glsl
   glsl/vtkTetProjectionVS.glsl
   glsl/vtkTetProjectionFS.glsl
@@ -37,8 +38,15 @@ set(classes
   vtkTetVolumeReference
   )
 
+# Helpers of one mapper, with GLM in their interface: neither installed nor
+# wrapped.
+set(private_classes
+  vtkTetRayCastEntryMask
+  )
+
 vtk_module_add_module(TetVolume::RenderingTetVolume
   CLASSES ${classes}
+  PRIVATE_CLASSES ${private_classes}
   SOURCES ${tetvolume_shader_sources}
   PRIVATE_HEADERS ${tetvolume_shader_headers}
   )

@@ -18,6 +18,7 @@
 #include "vtkTetMeshBuffers.h"
 #include "vtkTetOpaqueDepth.h"
 #include "vtkTetPreIntegrationTable.h"
+#include "vtkTetRayCastEntryMask.h"
 #include "vtkTextureObject.h"
 #include "vtkVolume.h"
 #include "vtkWeakPointer.h"
@@ -55,7 +56,10 @@ public:
   vtkNew<vtkTetOpaqueDepth> Depth;
   vtkTextureObject* OpaqueDepth = nullptr; // Depth's texture, this frame
   vtkSmartPointer<vtkOpenGLVertexArrayObject> EmptyVAO;
-  vtkShaderProgram* EntryProgram = nullptr; // owned by the shader cache
+  // The entry pass drawing every boundary face [0], and those Mask lists
+  // [1]; owned by the shader cache.
+  vtkShaderProgram* EntryProgram[2] = { nullptr, nullptr };
+  vtkNew<vtkTetRayCastEntryMask> Mask;
   // The walk from entry faces [0] and from the tet holding the eye [1].
   std::unique_ptr<vtkOpenGLQuadHelper> WalkQuad[2];
   vtkNew<vtkTetCompositePass> Composite;
@@ -162,6 +166,7 @@ public:
         }
       }
       this->Composite->ReleaseGraphicsResources(this->Context);
+      this->Mask->ReleaseGraphicsResources(this->Context);
       if (this->EmptyVAO)
       {
         this->EmptyVAO->ReleaseGraphicsResources();
@@ -174,7 +179,7 @@ public:
     this->WalkQuad[0].reset();
     this->WalkQuad[1].reset();
     this->EmptyVAO = nullptr;
-    this->EntryProgram = nullptr;
+    this->EntryProgram[0] = this->EntryProgram[1] = nullptr;
     this->Query = 0;
     this->Width = this->Height = 0;
     this->Context = nullptr;
@@ -206,10 +211,14 @@ public:
     }
     const bool composite =
       this->Composite->Prepare(context, self->ComposeShader(vtkTetCompositeFS));
-    const std::string entryVS = self->ComposeShader(vtkTetRayCastEntryVS);
     const std::string entryFS = self->ComposeShader(vtkTetRayCastEntryFS);
-    this->EntryProgram =
-      context->GetShaderCache()->ReadyShaderProgram(entryVS.c_str(), entryFS.c_str(), "");
+    for (int masked = 0; masked < 2; ++masked)
+    {
+      const std::string entryVS =
+        self->ComposeShader(vtkTetRayCastEntryVS, masked ? "#define TET_ENTRY_FACE_LIST\n" : "");
+      this->EntryProgram[masked] =
+        context->GetShaderCache()->ReadyShaderProgram(entryVS.c_str(), entryFS.c_str(), "");
+    }
     this->EmptyVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
     glGenQueries(1, &this->Query);
     GLint subpixelBits = 4; // the least GL allows
@@ -218,7 +227,7 @@ public:
     this->GrowPixels =
       std::max(16.0f / static_cast<float>(1 << std::min(std::max(subpixelBits, 4), 12)), 0.0625f);
     this->Ready = composite && this->WalkQuad[0]->Program && this->WalkQuad[1]->Program &&
-      this->EntryProgram;
+      this->EntryProgram[0] && this->EntryProgram[1];
     return this->Ready;
   }
 };
@@ -255,6 +264,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
   vtkRenderer* ren, vtkVolume* vol, vtkOpenGLRenderWindow* context)
 {
   Internals& gl = *this->Impl;
+  this->LastEntryPasses = 0;
   vtkOpenGLClearErrorMacro();
   if (!gl.Prepare(context, this))
   {
@@ -434,8 +444,30 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
 
   const GLsizei faceVertices = static_cast<GLsizei>(3 * this->Buffers->GetNumberOfBoundaryFaces());
   this->LastPeelLimitReached = false;
+  gl.Mask->BeginFrame(this->Mesh, this->Buffers->GetCenter(), this->Buffers->GetScale(), mvp,
+    frames.Eye, width, height, gl.GrowPixels);
   for (int peel = 0;; ++peel)
   {
+    // After the first peel, only rays that left the mesh through a face off
+    // its convex hull can enter again: the faces far from all of them are
+    // dropped, and without any such ray the frame is complete.
+    int listed = -1; // faces to draw, -1: all
+    if (peel > 0)
+    {
+      listed = gl.Mask->Update(context, gl.State[cur]);
+      ostate->vtkglViewport(0, 0, width, height);
+      if (listed == 0)
+      {
+        break;
+      }
+      if (listed < 0)
+      {
+        this->ReportRenderProblem(
+          "Could not list the boundary faces near the rays still walking; the ray caster's later "
+          "entry passes draw all of them.",
+          true);
+      }
+    }
     if (peel >= this->MaximumPeels)
     {
       this->LastPeelLimitReached = true;
@@ -448,6 +480,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
       }
       break;
     }
+    vtkShaderProgram* entry = gl.EntryProgram[listed > 0 ? 1 : 0];
     // Entry: the nearest front boundary face beyond each ray's last exit.
     gl.EntryFBO->Bind();
     gl.EntryFBO->ActivateDrawBuffers(1);
@@ -457,30 +490,39 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     ostate->vtkglClearColor(0, 0, 0, 0);
     ostate->vtkglClearDepth(1.0);
     ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    context->GetShaderCache()->ReadyShaderProgram(gl.EntryProgram);
-    this->Buffers->Activate(gl.EntryProgram);
+    context->GetShaderCache()->ReadyShaderProgram(entry);
+    this->Buffers->Activate(entry);
     gl.State[cur]->Activate();
     gl.OpaqueDepth->Activate();
-    gl.EntryProgram->SetUniformi("tetState", gl.State[cur]->GetTextureUnit());
-    gl.EntryProgram->SetUniformi("tetOpaqueDepth", gl.OpaqueDepth->GetTextureUnit());
-    SetUniformMatrix(gl.EntryProgram, "tetEntryMVP", mvp);
-    SetUniformMatrix(gl.EntryProgram, "tetEntryAbsMVP", absMVP);
-    gl.EntryProgram->SetUniform4f("tetEntryEye", glm::value_ptr(eyeHomogeneous));
-    gl.EntryProgram->SetUniformf("tetGrowPixels", gl.GrowPixels);
-    SetUniformMatrix(gl.EntryProgram, "tetInvMVP", invMVP);
+    if (listed > 0)
+    {
+      gl.Mask->Activate(entry);
+    }
+    entry->SetUniformi("tetState", gl.State[cur]->GetTextureUnit());
+    entry->SetUniformi("tetOpaqueDepth", gl.OpaqueDepth->GetTextureUnit());
+    SetUniformMatrix(entry, "tetEntryMVP", mvp);
+    SetUniformMatrix(entry, "tetEntryAbsMVP", absMVP);
+    entry->SetUniform4f("tetEntryEye", glm::value_ptr(eyeHomogeneous));
+    entry->SetUniformf("tetGrowPixels", gl.GrowPixels);
+    SetUniformMatrix(entry, "tetInvMVP", invMVP);
     const float viewport[2] = { static_cast<float>(width), static_cast<float>(height) };
-    gl.EntryProgram->SetUniform2f("tetViewportSize", viewport);
-    gl.EntryProgram->SetUniformf("tetDepthOrigin", static_cast<float>(depthOrigin));
-    gl.EntryProgram->SetUniformf("tetDepthScale", static_cast<float>(depthScale));
+    entry->SetUniform2f("tetViewportSize", viewport);
+    entry->SetUniformf("tetDepthOrigin", static_cast<float>(depthOrigin));
+    entry->SetUniformf("tetDepthScale", static_cast<float>(depthScale));
     gl.EmptyVAO->Bind();
     // No near/far clipping: entries between the eye and the near plane (or
     // behind it, in parallel projection) start rays for a camera inside.
     glEnable(GL_DEPTH_CLAMP);
+    ++this->LastEntryPasses;
     glBeginQuery(GL_SAMPLES_PASSED, gl.Query);
-    glDrawArrays(GL_TRIANGLES, 0, faceVertices);
+    glDrawArrays(GL_TRIANGLES, 0, listed > 0 ? 3 * listed : faceVertices);
     glEndQuery(GL_SAMPLES_PASSED);
     glDisable(GL_DEPTH_CLAMP);
     gl.EmptyVAO->Release();
+    if (listed > 0)
+    {
+      gl.Mask->Deactivate();
+    }
     gl.State[cur]->Deactivate();
     gl.OpaqueDepth->Deactivate();
     this->Buffers->Deactivate();
@@ -523,4 +565,5 @@ void vtkGPUTetraRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OpacityThreshold: " << this->OpacityThreshold << "\n";
   os << indent << "MaximumPeels: " << this->MaximumPeels << "\n";
   os << indent << "MaximumStepsPerRay: " << this->MaximumStepsPerRay << "\n";
+  os << indent << "LastEntryPasses: " << this->LastEntryPasses << "\n";
 }

@@ -12,7 +12,10 @@
  * - Non-convex meshes: a ray that leaves the mesh looks for its next entry
  *   beyond the exit (depth peeling over the boundary faces), until an
  *   occlusion query says no pixel has one, or MaximumPeels (then a warning,
- *   once).
+ *   once).  A ray that leaves through a face on the mesh's convex hull is
+ *   done, and each later peel draws only the faces near rays that are not
+ *   (vtkTetRayCastEntryMask); with none left the frame ends, so a convex
+ *   mesh takes one entry pass.
  * - Perspective and parallel projection are exact; a camera inside the mesh
  *   starts its rays in the tet holding the eye (perspective) or at entry
  *   faces behind the near plane (parallel), and integrates from the near
@@ -68,6 +71,13 @@ public:
   /** Whether the last frame stopped peeling at MaximumPeels. */
   vtkGetMacro(LastPeelLimitReached, bool);
 
+  /**
+   * Entry passes the last frame drew: one per walk from entry faces, plus
+   * one that found no further entry, unless no ray was left that could
+   * enter again (then it is skipped).  GetLastPasses() counts the walks.
+   */
+  vtkGetMacro(LastEntryPasses, int);
+
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
 protected:
@@ -81,6 +91,7 @@ protected:
   int MaximumPeels = 256;
   int MaximumStepsPerRay = 0;
   bool LastPeelLimitReached = false;
+  int LastEntryPasses = 0;
   bool PeelLimitWarned = false;
   vtkIdType EyeTetHint = -1;
 

@@ -23,11 +23,19 @@ uniform mat4 tetEntryAbsMVP;        // its entries' absolute values
 uniform vec4 tetEntryEye;           // homogeneous eye (w = 0: toward the viewer)
 uniform float tetGrowPixels;        // 16 rasterizer snapping steps, >= 1/16
 flat out int tetFace;
+#ifdef TET_ENTRY_FACE_LIST
+uniform isamplerBuffer tetEntryFaceList; // the faces to draw (vtkTetRayCastEntryMask)
+#endif
 
 void main()
 {
-  int face = gl_VertexID / 3;
-  int corner = gl_VertexID - 3 * face;
+  int slot = gl_VertexID / 3;
+  int corner = gl_VertexID - 3 * slot;
+#ifdef TET_ENTRY_FACE_LIST
+  int face = texelFetch(tetEntryFaceList, slot).r;
+#else
+  int face = slot;
+#endif
   ivec4 f = texelFetch(tetBoundary, face);
   vec3 pa = tetPoint(f.y);
   vec3 pb = tetPoint(f.z);

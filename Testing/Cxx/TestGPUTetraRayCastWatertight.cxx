@@ -124,7 +124,16 @@ int CheckView(vtkImageData* box, vtkVolumeProperty* property, const char* name, 
   }
   std::cout << name << ": " << covered << " pixels in the box, " << bad
             << " off by more than 1/255, worst " << worst << ", tets visited "
-            << mapper->GetLastTetsVisited() << "\n";
+            << mapper->GetLastTetsVisited() << ", entry passes " << mapper->GetLastEntryPasses()
+            << "\n";
+  // Every boundary face of a box is on its convex hull: rays that leave are
+  // done, and no second entry pass is drawn.
+  if (mapper->GetLastEntryPasses() != 1)
+  {
+    std::cerr << "FAILED: " << name << ": " << mapper->GetLastEntryPasses()
+              << " entry passes on a convex mesh (expected 1)\n";
+    return 1;
+  }
   return bad == 0 && covered > size * size / 8 ? 0 : 1;
 }
 }

@@ -1,0 +1,24 @@
+//VTK::System::Dec
+// TetVolume ray casting: one flag per tile of the frame, 1 where a ray in it
+// may enter the mesh again (it has walked, and is not done).  See
+// vtkTetRayCastEntryMask.
+uniform sampler2D tetState; // (t resume, max scalar, steps, done)
+uniform ivec2 tetStateSize;
+uniform int tetTile;
+in vec2 texCoord; // unused, but the quad's VAO binds it
+//VTK::Output::Dec
+
+void main()
+{
+  ivec2 base = ivec2(gl_FragCoord.xy) * tetTile;
+  float live = 0.0;
+  for (int y = 0; y < tetTile; ++y)
+  {
+    for (int x = 0; x < tetTile; ++x)
+    {
+      vec4 s = texelFetch(tetState, min(base + ivec2(x, y), tetStateSize - 1), 0);
+      live = s.z > 0.0 && s.w < 0.5 ? 1.0 : live;
+    }
+  }
+  gl_FragData[0] = vec4(texCoord.x >= -1.0 ? live : 1.0); // (texCoord: keeps the input)
+}
