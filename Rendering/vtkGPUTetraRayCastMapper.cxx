@@ -449,24 +449,21 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
   for (int peel = 0;; ++peel)
   {
     // After the first peel, only rays that left the mesh through a face off
-    // its convex hull can enter again: the faces far from all of them are
-    // dropped, and without any such ray the frame is complete.
-    int listed = -1; // faces to draw, -1: all
-    if (peel > 0)
+    // its convex hull can enter again: the pass draws the faces near them
+    // (listed, -1: all), and without any the frame is complete.  (Listing
+    // the first pass's faces too, the front ones, saved nothing measurable.)
+    const int listed = peel > 0 ? gl.Mask->ListFaces(context, gl.State[cur]) : -1;
+    ostate->vtkglViewport(0, 0, width, height);
+    if (listed == 0)
     {
-      listed = gl.Mask->Update(context, gl.State[cur]);
-      ostate->vtkglViewport(0, 0, width, height);
-      if (listed == 0)
-      {
-        break;
-      }
-      if (listed < 0)
-      {
-        this->ReportRenderProblem(
-          "Could not list the boundary faces near the rays still walking; the ray caster's later "
-          "entry passes draw all of them.",
-          true);
-      }
+      break;
+    }
+    if (peel > 0 && gl.Mask->HasFailed())
+    {
+      this->ReportRenderProblem(
+        "Could not list the boundary faces for the ray caster's entry passes; they draw all of "
+        "them.",
+        true);
     }
     if (peel >= this->MaximumPeels)
     {

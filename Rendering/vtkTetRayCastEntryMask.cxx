@@ -93,14 +93,8 @@ void vtkTetRayCastEntryMask::BeginFrame(vtkTetMesh* mesh, const double center[3]
 }
 
 //------------------------------------------------------------------------------
-bool vtkTetRayCastEntryMask::ProjectFaces()
+void vtkTetRayCastEntryMask::ProjectFaces()
 {
-  enum
-  {
-    Box = 0,
-    Always = 1,
-    Never = 2
-  };
   const std::vector<int>& faces = this->Mesh->GetBoundaryFaces();
   const std::vector<double>& points = this->Mesh->GetPoints();
   this->Boxes.resize(faces.size());
@@ -182,25 +176,18 @@ bool vtkTetRayCastEntryMask::ProjectFaces()
     const glm::dvec2 t0 = glm::clamp(glm::floor(lo / double(Tile)), glm::dvec2(0.0), last);
     const glm::dvec2 t1 = glm::clamp(glm::floor(hi / double(Tile)), glm::dvec2(0.0), last);
     this->Boxes[i] = glm::ivec4(t0.x, t0.y, t1.x, t1.y);
-    this->Kind[i] = Box;
+    this->Kind[i] = InBox;
   }
   this->Projected = true;
-  return true;
 }
 
 //------------------------------------------------------------------------------
-int vtkTetRayCastEntryMask::Update(vtkOpenGLRenderWindow* context, vtkTextureObject* state)
+bool vtkTetRayCastEntryMask::FindLiveTiles(vtkOpenGLRenderWindow* context, vtkTextureObject* state)
 {
-  const int tilesX = (this->Width + Tile - 1) / Tile;
-  const int tilesY = (this->Height + Tile - 1) / Tile;
-  if (!this->Mesh || !this->Prepare(context, tilesX, tilesY))
-  {
-    return -1;
-  }
   vtkOpenGLState* ostate = context->GetState();
   this->FlagsFBO->Bind();
   this->FlagsFBO->ActivateDrawBuffers(1);
-  ostate->vtkglViewport(0, 0, tilesX, tilesY);
+  ostate->vtkglViewport(0, 0, this->TilesX, this->TilesY);
   ostate->vtkglDisable(GL_DEPTH_TEST);
   ostate->vtkglDisable(GL_BLEND);
   vtkShaderProgram* program = this->Quad->Program;
@@ -216,39 +203,60 @@ int vtkTetRayCastEntryMask::Update(vtkOpenGLRenderWindow* context, vtkTextureObj
 
   // The flags come back (a few kilobytes; the entry pass's query waits on
   // the GPU anyway) and are summed, so any box of tiles is four lookups.
-  this->FlagBytes.resize(static_cast<size_t>(tilesX) * tilesY);
+  this->FlagBytes.resize(static_cast<size_t>(this->TilesX) * this->TilesY);
   this->FlagsFBO->Bind(GL_READ_FRAMEBUFFER);
   this->FlagsFBO->ActivateReadBuffer(0);
   ostate->vtkglPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, tilesX, tilesY, GL_RED, GL_UNSIGNED_BYTE, this->FlagBytes.data());
-  const size_t row = static_cast<size_t>(tilesX) + 1;
-  this->Sums.assign(row * (tilesY + 1), 0);
+  glReadPixels(0, 0, this->TilesX, this->TilesY, GL_RED, GL_UNSIGNED_BYTE, this->FlagBytes.data());
+  const size_t row = static_cast<size_t>(this->TilesX) + 1;
+  this->Sums.assign(row * (this->TilesY + 1), 0);
   this->LiveTiles = 0;
-  for (int y = 0; y < tilesY; ++y)
+  for (int y = 0; y < this->TilesY; ++y)
   {
     int rowSum = 0;
-    for (int x = 0; x < tilesX; ++x)
+    for (int x = 0; x < this->TilesX; ++x)
     {
-      rowSum += this->FlagBytes[static_cast<size_t>(y) * tilesX + x] != 0 ? 1 : 0;
+      rowSum += this->FlagBytes[static_cast<size_t>(y) * this->TilesX + x] != 0 ? 1 : 0;
       this->Sums[(y + 1) * row + x + 1] = this->Sums[y * row + x + 1] + rowSum;
     }
     this->LiveTiles += rowSum;
   }
+  return this->LiveTiles > 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkTetRayCastEntryMask::ListFaces(vtkOpenGLRenderWindow* context, vtkTextureObject* state)
+{
+  this->Failed = false;
   this->Listed.clear();
-  if (this->LiveTiles == 0)
+  const int tilesX = (this->Width + Tile - 1) / Tile;
+  const int tilesY = (this->Height + Tile - 1) / Tile;
+  if (!this->Mesh || !this->Prepare(context, tilesX, tilesY))
+  {
+    this->Failed = true;
+    return -1;
+  }
+  if (!this->FindLiveTiles(context, state))
   {
     return 0;
   }
-  if (!this->Projected && !this->ProjectFaces())
+  // Past this many faces, projecting them on the CPU every frame would cost
+  // more than drawing them all.
+  if (this->Mesh->GetNumberOfBoundaryFaces() > MaximumFaces)
   {
     return -1;
   }
+  if (!this->Projected)
+  {
+    this->ProjectFaces();
+  }
+  const size_t row = static_cast<size_t>(this->TilesX) + 1;
   auto sum = [this, row](int x, int y) { return this->Sums[y * row + x]; };
   for (size_t i = 0; i < this->Kind.size(); ++i)
   {
     const glm::ivec4& b = this->Boxes[i];
-    const bool listed = this->Kind[i] == 1 ||
-      (this->Kind[i] == 0 &&
+    const bool listed = this->Kind[i] == Always ||
+      (this->Kind[i] == InBox &&
         sum(b.z + 1, b.w + 1) - sum(b.x, b.w + 1) - sum(b.z + 1, b.y) + sum(b.x, b.y) > 0);
     if (listed)
     {
@@ -266,6 +274,7 @@ int vtkTetRayCastEntryMask::Update(vtkOpenGLRenderWindow* context, vtkTextureObj
   if (!this->FaceList->Upload(
         context, this->Listed.data(), this->Listed.size(), vtkTetBufferTexture::R32I))
   {
+    this->Failed = true;
     return -1;
   }
   return static_cast<int>(this->Listed.size());

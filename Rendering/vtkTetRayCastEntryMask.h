@@ -1,19 +1,21 @@
 /**
  * @class   vtkTetRayCastEntryMask
  * @brief   Which boundary faces the ray caster's later entry passes must
- *          draw: those near a ray that may still enter the mesh again.
+ *          draw: those near rays that may still enter the mesh.
  *
- * After a walk, a ray is live when it has walked at least one tet and is not
- * done: it left the mesh through a boundary face that is not on the convex
- * hull, so a further entry may exist.  Update() reduces the walk state to one
- * flag per Tile x Tile pixels on the GPU and reads the flags back; the faces
- * whose grown window box (computed once per frame, in double precision, with
- * a margin over what the entry pass's vertex shader grows) meets a live tile
- * go into a list the entry pass draws instead of every face (its vertex
- * shader compiled with TET_ENTRY_FACE_LIST).  On a software rasterizer the
- * vertex shading and setup of the boundary's triangles, not their fragments,
- * are most of an entry pass.  No live tile, or no face near one: no further
- * entry pass is needed at all.
+ * After a walk, a ray is live when it has walked at least one tet and is
+ * not done: it left the mesh through a boundary face that is not on the
+ * convex hull, so a further entry may exist.  The walk state is reduced on
+ * the GPU to one flag per Tile x Tile pixels and read back.  Once per frame
+ * (at the first such list) the faces are projected on the CPU in double
+ * precision: faces that clearly face away from the eye, or lie off the
+ * frame, are never drawn, and each other face gets its window box, widened
+ * by a margin over what the entry vertex shader grows it by.  The next
+ * entry pass draws only the faces whose box meets a live tile; no live
+ * tile, or no face near one: no further entry pass is needed.  The entry
+ * vertex shader (compiled with TET_ENTRY_FACE_LIST) pulls its faces from
+ * the list.  On a software rasterizer the vertex shading and setup of the
+ * boundary's triangles, not their fragments, are most of an entry pass.
  */
 
 #ifndef vtkTetRayCastEntryMask_h
@@ -22,6 +24,7 @@
 #include "vtkObject.h"
 #include "vtkRenderingTetVolumeModule.h" // For export macro
 #include "vtkSmartPointer.h"             // For ivars
+#include "vtkType.h"                     // For vtkIdType
 #include "vtkWeakPointer.h"              // For ivars
 
 #include <glm/glm.hpp> // For BeginFrame
@@ -58,13 +61,19 @@ public:
     const glm::dvec4& eye, int width, int height, float growPixels);
 
   /**
-   * Reduce `state` (the walk's state target: steps walked in z, done in w)
-   * to live tiles, and list the faces near them.  Changes the framebuffer
-   * binding and viewport (the caller sets its own again).  Returns the
-   * number of faces listed (0: no further entry pass is needed), or -1 when
-   * a GL object could not be made: the caller then draws every face.
+   * List the faces the next entry pass must draw, from `state` (the walk's
+   * state target: steps walked in z, done in w): those near a live tile.
+   * Changes the framebuffer binding and viewport (the caller sets its own
+   * again).  Returns the number of faces listed; 0 when no further entry
+   * pass is needed; -1 when the caller must draw every face (a mesh with
+   * more than MaximumFaces boundary faces, or a GL object that could not be
+   * made: then HasFailed()).
    */
-  int Update(vtkOpenGLRenderWindow* context, vtkTextureObject* state);
+  int ListFaces(vtkOpenGLRenderWindow* context, vtkTextureObject* state);
+  bool HasFailed() const { return this->Failed; }
+
+  /** Boundary faces past which no list is made (CPU time per frame). */
+  static constexpr vtkIdType MaximumFaces = 1 << 18;
 
   /** Bind the face list for the entry program (after Update() listed some). */
   void Activate(vtkShaderProgram* program);
@@ -81,7 +90,14 @@ protected:
 
   bool Prepare(vtkOpenGLRenderWindow* context, int tilesX, int tilesY);
 
-  bool ProjectFaces();
+  bool FindLiveTiles(vtkOpenGLRenderWindow* context, vtkTextureObject* state);
+  void ProjectFaces();
+  enum FaceKind : unsigned char
+  {
+    InBox,  // drawn when its box of tiles holds a live one
+    Always, // near or behind the eye
+    Never   // facing away, or off the frame
+  };
 
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
   std::unique_ptr<vtkOpenGLQuadHelper> Quad;
@@ -91,12 +107,12 @@ protected:
   int TilesX = 0;
   int TilesY = 0;
   int LiveTiles = 0;
+  bool Failed = false;
   std::vector<unsigned char> FlagBytes;
   std::vector<int> Sums; // live tiles x < i, y < j at (i, j)
   std::vector<int> Listed;
 
-  // The frame (BeginFrame) and the faces' window boxes in tiles, or
-  // Always / Never (back faces).
+  // The frame (BeginFrame), and each face's kind and window box in tiles.
   vtkTetMesh* Mesh = nullptr;
   glm::dvec3 Center = glm::dvec3(0.0);
   double Scale = 1.0;
