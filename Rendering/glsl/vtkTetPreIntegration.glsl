@@ -123,54 +123,6 @@ void tetIntegrateSegment(float sf, float sb, float len, inout vec4 acc, inout in
   interval = j;
 }
 
-// The walk's form of tetIntegrateSegment, without its loop: composites only
-// the first piece of the segment from (tIn, sIn) to (tOut, sOut) that lies
-// in one TF interval, clipped to [0, tEnd] (ray parameters; lengthScale
-// turns them into world length), and returns where that piece ends (t, s)
-// and whether it reached tOut.  The walk calls it again from there (same
-// tet) until it does: a TF node crossed, a piece too thick for the table
-// cut at its depth limit, or a scalar outside `interval` (which then moves
-// one towards it, compositing nothing).  Node crossings are rare, and on a
-// software rasterizer a loop inside the walk's loop costs its full body on
-// every step, crossing or not.
-vec3 tetCompositePiece(float tIn, float sIn, float tOut, float sOut, float tEnd,
-  float lengthScale, inout vec4 acc, inout int interval)
-{
-  if (tetTFIntervalCount <= 0)
-  {
-    return vec3(tOut, sOut, 1.0);
-  }
-  int j = clamp(interval, 0, tetTFIntervalCount - 1);
-  vec4 a = texelFetch(tetTFIntervals, 3 * j);
-  bool seek = sIn < a.x || sIn > a.y;
-  bool up = sOut >= sIn;
-  float node = up ? a.y : a.x;
-  bool crosses = up ? sOut > a.y : sOut < a.x;
-  // The piece: to the node, or all of the rest.
-  float tQ = crosses ? mix(tIn, tOut, (node - sIn) / (sOut - sIn)) : tOut;
-  float sQ = crosses ? node : sOut;
-  float t0 = max(tIn, 0.0);
-  float t1 = min(tQ, tEnd);
-  bool integrate = !seek && t1 > t0;
-  float span = tQ - tIn;
-  float inv = span > 0.0 ? 1.0 / span : 0.0;
-  float x0 = mix(sIn, sQ, (t0 - tIn) * inv) - a.x;
-  float x1 = (span > 0.0 ? mix(sIn, sQ, (t1 - tIn) * inv) : sQ) - a.x;
-  float l = integrate ? (t1 - t0) * lengthScale : 0.0;
-  float d0;
-  float d1;
-  float g = tetPieceDepths(a, x0, x1, l, d0, d1);
-  bool split = g < 1.0;
-  vec4 c = texelFetch(tetTFIntervals, 3 * j + 1);
-  vec4 dc = texelFetch(tetTFIntervals, 3 * j + 2);
-  tetCompositeInterval(c.rgb + x0 * dc.rgb, c.rgb + x1 * dc.rgb, d0, d1, acc);
-  tQ = split ? mix(t0, t1, g) : tQ;
-  sQ = split ? x1 + a.x : sQ;
-  interval = seek ? j + (sIn < a.x ? -1 : 1) : (crosses && !split ? j + (up ? 1 : -1) : j);
-  bool reached = !seek && !crosses && !split;
-  return seek ? vec3(tIn, sIn, 0.0) : vec3(tQ, sQ, reached ? 1.0 : 0.0);
-}
-
 // The colour and opacity maximum intensity projection shows for scalar s.
 vec4 tetMaximumIntensityColor(float s)
 {

@@ -140,16 +140,16 @@ void main()
 #endif
 
   float smax = state.y;
-  float steps = state.z + 1.0; // this tet
+  float steps = state.z;
   float resume = 2.0;
   bool done = false;
-  int stuck = 0;  // steps in a row that did not move along the ray
-  int walked = 1; // tets this pass, against tetMaxSteps
-  // Each iteration composites one piece of the current tet's segment (see
-  // tetCompositePiece); most reach the exit face, and the walk steps on.
-  int pieces = 4 * tetMaxSteps + 4 * tetTFIntervalCount;
-  for (int iteration = 0; iteration < pieces; ++iteration)
+  int stuck = 0; // steps in a row that did not move along the ray
+  // The loop body is straight-line code that breaks once, at its end: on a
+  // software rasterizer every instruction runs under the lane mask anyway,
+  // and updates written as selects cost less than masked branches.
+  for (int step = 0; step < tetMaxSteps; ++step)
   {
+    steps += 1.0;
     int xorIds;
     ivec4 nb;
     tetTopology(tet, xorIds, nb);
@@ -183,9 +183,7 @@ void main()
     bool missing = !(max(max(a.s, b.s), max(c.s, d.s)) < tetMissingScalar);
 #endif
 
-    // (t, s) where this iteration's piece ends, and whether that is tOut.
-#ifdef TET_MAXIMUM_INTENSITY
-    vec3 piece = vec3(tOut, sOut, 1.0);
+    // The part of this tet's segment between the near plane and tEnd.
     float t0 = max(tIn, 0.0);
     float t1 = min(tOut, tEnd);
     if (t1 > t0 && !missing)
@@ -194,22 +192,22 @@ void main()
       float inv = span > 0.0 ? 1.0 / span : 0.0;
       float s0c = mix(sIn, sOut, (t0 - tIn) * inv);
       float s1c = span > 0.0 ? mix(sIn, sOut, (t1 - tIn) * inv) : sOut;
+#ifdef TET_MAXIMUM_INTENSITY
       smax = max(smax, max(s0c, s1c));
-    }
-    bool finish = piece.x >= tEnd;
 #else
-    vec3 piece = missing ? vec3(tOut, sOut, 1.0)
-                         : tetCompositePiece(tIn, sIn, tOut, sOut, tEnd, lengthScale, acc, interval);
-    bool finish = piece.x >= tEnd || acc.a >= tetOpacityThreshold;
+      tetIntegrateSegment(s0c, s1c, (t1 - t0) * lengthScale, acc, interval);
 #endif
-    bool sameTet = !finish && piece.z < 0.5;
-    bool advance = !finish && !sameTet;
+    }
+#ifdef TET_MAXIMUM_INTENSITY
+    bool finish = tOut >= tEnd;
+#else
+    bool finish = tOut >= tEnd || acc.a >= tetOpacityThreshold;
+#endif
     int rank = int(a.id < dropped) + int(b.id < dropped) + int(c.id < dropped) + int(d.id < dropped);
     int next = rank == 0 ? nb.x : (rank == 1 ? nb.y : (rank == 2 ? nb.z : nb.w));
-    bool leave = advance && next < 0;
-    bool limit = advance && !leave && walked >= tetMaxSteps;
-    bool move = advance && !leave && !limit;
-    stuck = advance ? (tOut > tIn ? 0 : stuck + 1) : stuck;
+    bool leave = !finish && next < 0;
+    bool move = !finish && !leave;
+    stuck = tOut > tIn ? 0 : stuck + 1;
     tetRelaxed = stuck > 32 ? 1.0 : tetRelaxed;
     // Left the mesh: the next peel takes the nearest entry face beyond this
     // exit, less a tolerance so that a face lying exactly on the exit face
@@ -217,8 +215,6 @@ void main()
     // own entry face, so every peel moves on and the loop ends.  A ray that
     // leaves through a face on the convex hull never comes back: done.
     resume = leave && next != -2 ? max(tOut - tetPeelTolerance, tEntryFace) : resume;
-    walked += move ? 1 : 0;
-    steps += move ? 1.0 : 0.0;
     tet = move ? next : tet;
     a = move && exitBC ? d : a;
     b = move && exitCA ? d : b;
@@ -226,13 +222,13 @@ void main()
     wa = move ? wn.x : wa;
     wb = move ? wn.y : wb;
     wc = move ? wn.z : wc;
-    tIn = move ? tOut : (sameTet ? piece.x : tIn);
+    tIn = move ? tOut : tIn;
 #ifdef TET_CELL_SCALARS
-    sIn = move ? tetScalar(tet) : (sameTet ? piece.y : sIn);
+    sIn = move ? tetScalar(tet) : sIn;
 #else
-    sIn = move ? sOut : (sameTet ? piece.y : sIn);
+    sIn = move ? sOut : sIn;
 #endif
-    if (finish || leave || limit)
+    if (!move)
     {
       done = finish;
       break;
