@@ -65,7 +65,7 @@ vec3 rayD;
 float rayInvDD;  // 1 / dot(rayD, rayD)
 vec3 rayE1;      // the projection frame
 vec3 rayE2;
-float rayScale;  // |O|_1 + 1: the scale of a projection's rounding error
+float rayScale;  // |O|_1 + 3: the scale of a projection's rounding error
 // 1 once a ray got stuck circling an edge: rounding-level sides then count
 // as 0 too (see tetSide).
 float tetRelaxed = 0.0;
@@ -83,7 +83,7 @@ void tetSetRay(vec3 origin, vec3 direction)
   vec3 helper = abs(n.x) < 0.6 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0);
   rayE1 = normalize(cross(n, helper));
   rayE2 = cross(n, rayE1);
-  rayScale = abs(rayO.x) + abs(rayO.y) + abs(rayO.z) + 1.0;
+  rayScale = abs(rayO.x) + abs(rayO.y) + abs(rayO.z) + 3.0; // points: |p|_1 <= 3
 }
 
 // A vertex as the side tests see it.
@@ -130,11 +130,12 @@ float tetSide(TetVertex u, TetVertex v)
   vec2 hi = forward ? v.q : u.q;
   float c = lo.x * hi.y - lo.y * hi.x;
   float s = forward ? c : -c;
-  vec2 au = abs(u.q);
-  vec2 av = abs(v.q);
+  // The bound from the canonical pair too, so both directions agree.
+  vec2 al = abs(lo);
+  vec2 ah = abs(hi);
   bool zero = s == 0.0 ||
     (tetRelaxed > 0.0 &&
-      abs(s) <= 4.0e-7 * (au.x * av.y + au.y * av.x + rayScale * (au.x + au.y + av.x + av.y)));
+      abs(s) <= 4.0e-7 * (al.x * ah.y + al.y * ah.x + rayScale * (al.x + al.y + ah.x + ah.y)));
   // The perturbed sign, oriented u -> v; each term is exactly antisymmetric
   // in u and v.  Moving the origin by d changes the cross product by
   // cross(d, u - v): along rayE1 that is u.y - v.y, along rayE2 v.x - u.x.
