@@ -493,6 +493,31 @@ void vtkTetMesh::FindHullFaces()
   const size_t numFaces = this->BoundaryFaces.size();
   this->HullFaces.assign(numFaces, 0);
   this->NumberOfHullFaces = 0;
+  auto point = [this](int v) {
+    return glm::dvec3(this->Points[3 * v], this->Points[3 * v + 1], this->Points[3 * v + 2]);
+  };
+  // Only boundary vertices are tested below, which holds when the tets do
+  // not fold over each other: across every interior face, the neighbour's
+  // far vertex lies in front of the face.  A folded mesh gets no hull faces.
+  for (size_t t = 0; t < this->Tets.size(); ++t)
+  {
+    for (int f = 0; f < 4; ++f)
+    {
+      const int n = this->Neighbors[t][f];
+      if (n <= static_cast<int>(t))
+      {
+        continue;
+      }
+      const std::array<int, 3> fv = this->GetFaceVertices(static_cast<vtkIdType>(t), f);
+      const auto& nv = this->Tets[n];
+      const int far = nv[0] ^ nv[1] ^ nv[2] ^ nv[3] ^ fv[0] ^ fv[1] ^ fv[2];
+      const glm::dvec3 a = point(fv[0]);
+      if (!(glm::dot(glm::cross(point(fv[1]) - a, point(fv[2]) - a), point(far) - a) > 0.0))
+      {
+        return;
+      }
+    }
+  }
   // The hull's vertices are boundary vertices: only those are tested, binned
   // in a grid whose cells are skipped whole when their box lies behind the
   // plane.  A face on the hull still visits every cell in front of its
@@ -513,9 +538,6 @@ void vtkTetMesh::FindHullFaces()
   {
     return;
   }
-  auto point = [this](int v) {
-    return glm::dvec3(this->Points[3 * v], this->Points[3 * v + 1], this->Points[3 * v + 2]);
-  };
   glm::dvec3 lo = point(ids[0]);
   glm::dvec3 hi = lo;
   for (int v : ids)
@@ -569,7 +591,10 @@ void vtkTetMesh::FindHullFaces()
       occupied.push_back(c);
     }
   }
-  for (size_t i = 0; i < numFaces; ++i)
+  // A face in an oblique flat side scans that side's points: past a budget
+  // of point tests the faces left stay unmarked.
+  double budget = 2.0e8;
+  for (size_t i = 0; i < numFaces && budget > 0.0; ++i)
   {
     const std::array<int, 3> f =
       this->GetFaceVertices(this->BoundaryFaces[i] / 4, this->BoundaryFaces[i] % 4);
@@ -580,20 +605,21 @@ void vtkTetMesh::FindHullFaces()
     {
       continue;
     }
-    const double limit = glm::dot(n, a) + 1e-9 * size * length;
+    const double limit = 1e-9 * size * length; // on dot(n, p - a)
     bool onHull = true;
     for (size_t k = 0; k < occupied.size() && onHull; ++k)
     {
       const int c = occupied[k];
       const glm::dvec3 centre = 0.5 * (boxLo[c] + boxHi[c]);
       const glm::dvec3 half = 0.5 * (boxHi[c] - boxLo[c]);
-      if (glm::dot(n, centre) + glm::dot(glm::abs(n), half) <= limit)
+      if (glm::dot(n, centre - a) + glm::dot(glm::abs(n), half) <= limit)
       {
         continue;
       }
+      budget -= start[c + 1] - start[c];
       for (int j = start[c]; j < start[c + 1]; ++j)
       {
-        if (glm::dot(n, sorted[j]) > limit)
+        if (glm::dot(n, sorted[j] - a) > limit)
         {
           onHull = false;
           break;

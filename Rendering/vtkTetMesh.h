@@ -107,10 +107,11 @@ public:
   /** Boundary faces, each encoded as tet * 4 + face. */
   const std::vector<int>& GetBoundaryFaces() const { return this->BoundaryFaces; }
   /**
-   * Per boundary face (in GetBoundaryFaces() order), 1 where all points of
-   * the mesh lie behind the face's plane (within 1e-9 of the mesh's size):
-   * the face is on the convex hull.  0 for the others, and for all of them
-   * on meshes too large to classify quickly (see FindHullFaces()).
+   * Per boundary face (in GetBoundaryFaces() order), 1 where every boundary
+   * vertex lies behind the face's plane (within 1e-9 of the mesh's size):
+   * the face is on the convex hull.  0 for the others; 0 for all of them on
+   * a mesh whose tets fold over each other (then interior vertices may lie
+   * outside), and for those left when classifying would cost too much.
    */
   const std::vector<unsigned char>& GetHullFaces() const { return this->HullFaces; }
   /** The cell of GetPreparedGrid() each tet comes from. */

@@ -227,6 +227,29 @@ int TestTetMesh(int argc, char* argv[])
     CheckStructure(mesh, "L of cubes");
   }
 
+  // Two tets folded over their shared face (the second's far vertex on the
+  // first's side): interior vertices of such a mesh may lie outside the
+  // boundary's hull, so no face is marked.
+  {
+    vtkNew<vtkPoints> pts;
+    const double p[][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 },
+      { 0.2, 0.2, 0.5 } };
+    for (const auto& q : p)
+    {
+      pts->InsertNextPoint(q);
+    }
+    vtkNew<vtkUnstructuredGrid> grid;
+    grid->SetPoints(pts);
+    const vtkIdType first[4] = { 0, 1, 2, 3 };
+    const vtkIdType folded[4] = { 0, 1, 2, 4 };
+    grid->InsertNextCell(VTK_TETRA, 4, first);
+    grid->InsertNextCell(VTK_TETRA, 4, folded);
+    vtkNew<vtkTetMesh> mesh;
+    Check(mesh->Build(grid), "folded pair builds");
+    CheckEqual<vtkIdType>(mesh->GetNumberOfBoundaryFaces(), 6, "folded pair boundary");
+    CheckEqual<vtkIdType>(mesh->GetNumberOfHullFaces(), 0, "folded pair hull faces");
+  }
+
   // Hand-made cases: an inverted tet, a zero-volume tet, a non-manifold face
   // (three tets on one triangle), a hexahedron and a triangle.
   {
