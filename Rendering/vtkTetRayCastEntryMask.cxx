@@ -110,12 +110,15 @@ void vtkTetRayCastEntryMask::ProjectFaces()
   for (size_t i = 0; i < faces.size(); ++i)
   {
     const std::array<int, 3> f = this->Mesh->GetFaceVertices(faces[i] / 4, faces[i] % 4);
+    // The very floats the GPU holds (vtkTetMeshBuffers), so that the
+    // tolerance below bounds the only difference: the arithmetic.
     glm::dvec3 p[3];
     for (int k = 0; k < 3; ++k)
     {
-      p[k] = (glm::dvec3(points[3 * f[k]], points[3 * f[k] + 1], points[3 * f[k] + 2]) -
-               this->Center) /
-        this->Scale;
+      for (int i = 0; i < 3; ++i)
+      {
+        p[k][i] = static_cast<float>((points[3 * f[k] + i] - this->Center[i]) / this->Scale);
+      }
     }
     // The entry vertex shader's back-face test, with four times its
     // tolerance (which bounds its own rounding): a face it keeps is kept.
@@ -299,25 +302,30 @@ void vtkTetRayCastEntryMask::Deactivate()
 //------------------------------------------------------------------------------
 void vtkTetRayCastEntryMask::ReleaseGraphicsResources(vtkWindow* window)
 {
-  if (!this->Context || (window && window != this->Context))
+  if (window && this->Context && window != this->Context)
   {
     return;
   }
-  if (this->Quad)
+  // Without a live context (the window went away without telling us), the
+  // objects are only dropped: theirs went with it.
+  if (this->Context)
   {
-    this->Quad->ReleaseGraphicsResources(this->Context);
-  }
-  if (this->FlagsFBO)
-  {
-    this->FlagsFBO->ReleaseGraphicsResources(this->Context);
-  }
-  if (this->Flags)
-  {
-    this->Flags->ReleaseGraphicsResources(this->Context);
-  }
-  if (this->FaceList)
-  {
-    this->FaceList->ReleaseGraphicsResources(this->Context);
+    if (this->Quad)
+    {
+      this->Quad->ReleaseGraphicsResources(this->Context);
+    }
+    if (this->FlagsFBO)
+    {
+      this->FlagsFBO->ReleaseGraphicsResources(this->Context);
+    }
+    if (this->Flags)
+    {
+      this->Flags->ReleaseGraphicsResources(this->Context);
+    }
+    if (this->FaceList)
+    {
+      this->FaceList->ReleaseGraphicsResources(this->Context);
+    }
   }
   this->Quad.reset();
   this->FlagsFBO = nullptr;
