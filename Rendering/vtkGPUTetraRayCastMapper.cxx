@@ -65,6 +65,7 @@ public:
   vtkNew<vtkTetCompositePass> Composite;
   unsigned int Query = 0;
   float GrowPixels = 1.0f; // the entry faces' growth, see vtkTetRayCastEntryVS
+  bool SoftwareRasterizer = false; // GL_RENDERER names one (see EntryFaceLists)
 
   vtkSmartPointer<vtkTextureObject> NewTexture(int comps, bool depth)
   {
@@ -221,6 +222,13 @@ public:
     }
     this->EmptyVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
     glGenQueries(1, &this->Query);
+    const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const std::string name = renderer ? renderer : "";
+    this->SoftwareRasterizer = false;
+    for (const char* software : { "llvmpipe", "softpipe", "SwiftShader", "Software" })
+    {
+      this->SoftwareRasterizer = this->SoftwareRasterizer || name.find(software) != std::string::npos;
+    }
     GLint subpixelBits = 4; // the least GL allows
     glGetIntegerv(GL_SUBPIXEL_BITS, &subpixelBits);
     // At least 1/16 pixel, whatever a driver says.
@@ -446,13 +454,15 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
   this->LastPeelLimitReached = false;
   gl.Mask->BeginFrame(this->Mesh, this->Buffers->GetCenter(), this->Buffers->GetScale(), mvp,
     frames.Eye, width, height, gl.GrowPixels);
+  gl.Mask->SetListing(this->EntryFaceLists == ENTRY_FACE_LISTS_ON ||
+    (this->EntryFaceLists == ENTRY_FACE_LISTS_AUTOMATIC && gl.SoftwareRasterizer));
   for (int peel = 0;; ++peel)
   {
     // After the first peel, only rays that left the mesh through a face off
     // its convex hull can enter again: the pass draws the faces near them
     // (listed, -1: all), and without any the frame is complete.  (Listing
     // the first pass's faces too, the front ones, saved nothing measurable.)
-    const int listed = peel > 0 ? gl.Mask->ListFaces(context, gl.State[cur]) : -1;
+    const int listed = peel > 0 ? gl.Mask->ListFaces(context, gl.State[cur], gl.Entry) : -1;
     ostate->vtkglViewport(0, 0, width, height);
     if (listed == 0)
     {
@@ -562,5 +572,6 @@ void vtkGPUTetraRayCastMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OpacityThreshold: " << this->OpacityThreshold << "\n";
   os << indent << "MaximumPeels: " << this->MaximumPeels << "\n";
   os << indent << "MaximumStepsPerRay: " << this->MaximumStepsPerRay << "\n";
+  os << indent << "EntryFaceLists: " << this->EntryFaceLists << "\n";
   os << indent << "LastEntryPasses: " << this->LastEntryPasses << "\n";
 }

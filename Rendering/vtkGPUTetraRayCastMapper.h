@@ -68,6 +68,25 @@ public:
   vtkGetMacro(MaximumStepsPerRay, int);
   ///@}
 
+  ///@{
+  /**
+   * Whether later entry passes draw only the boundary faces near rays that
+   * may still enter the mesh, from lists made on the CPU once per frame
+   * (vtkTetRayCastEntryMask).  Automatic (default): on software rasterizers,
+   * where setting up a triangle costs microseconds and the lists pay; on
+   * graphics hardware all faces are drawn.  Either way a frame ends when no
+   * ray can enter again.  The image is the same.
+   */
+  enum EntryFaceListModes
+  {
+    ENTRY_FACE_LISTS_AUTOMATIC = 0,
+    ENTRY_FACE_LISTS_ON = 1,
+    ENTRY_FACE_LISTS_OFF = 2
+  };
+  vtkSetClampMacro(EntryFaceLists, int, ENTRY_FACE_LISTS_AUTOMATIC, ENTRY_FACE_LISTS_OFF);
+  vtkGetMacro(EntryFaceLists, int);
+  ///@}
+
   /** Whether the last frame stopped peeling at MaximumPeels. */
   vtkGetMacro(LastPeelLimitReached, bool);
 
@@ -92,6 +111,7 @@ protected:
   int MaximumStepsPerRay = 0;
   bool LastPeelLimitReached = false;
   int LastEntryPasses = 0;
+  int EntryFaceLists = ENTRY_FACE_LISTS_AUTOMATIC;
   bool PeelLimitWarned = false;
   vtkIdType EyeTetHint = -1;
 

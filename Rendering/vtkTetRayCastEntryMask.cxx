@@ -185,7 +185,8 @@ void vtkTetRayCastEntryMask::ProjectFaces()
 }
 
 //------------------------------------------------------------------------------
-bool vtkTetRayCastEntryMask::FindLiveTiles(vtkOpenGLRenderWindow* context, vtkTextureObject* state)
+bool vtkTetRayCastEntryMask::FindLiveTiles(
+  vtkOpenGLRenderWindow* context, vtkTextureObject* state, vtkTextureObject* entry)
 {
   vtkOpenGLState* ostate = context->GetState();
   this->FlagsFBO->Bind();
@@ -197,11 +198,14 @@ bool vtkTetRayCastEntryMask::FindLiveTiles(vtkOpenGLRenderWindow* context, vtkTe
   context->GetShaderCache()->ReadyShaderProgram(program);
   this->Quad->VAO->Bind();
   state->Activate();
+  entry->Activate();
   program->SetUniformi("tetState", state->GetTextureUnit());
+  program->SetUniformi("tetEntry", entry->GetTextureUnit());
   const int size[2] = { this->Width, this->Height };
   program->SetUniform2i("tetStateSize", size);
   program->SetUniformi("tetTile", Tile);
   this->Quad->Render();
+  entry->Deactivate();
   state->Deactivate();
 
   // The flags come back (a few kilobytes; the entry pass's query waits on
@@ -228,7 +232,8 @@ bool vtkTetRayCastEntryMask::FindLiveTiles(vtkOpenGLRenderWindow* context, vtkTe
 }
 
 //------------------------------------------------------------------------------
-int vtkTetRayCastEntryMask::ListFaces(vtkOpenGLRenderWindow* context, vtkTextureObject* state)
+int vtkTetRayCastEntryMask::ListFaces(
+  vtkOpenGLRenderWindow* context, vtkTextureObject* state, vtkTextureObject* entry)
 {
   this->Failed = false;
   this->Listed.clear();
@@ -239,13 +244,13 @@ int vtkTetRayCastEntryMask::ListFaces(vtkOpenGLRenderWindow* context, vtkTexture
     this->Failed = true;
     return -1;
   }
-  if (!this->FindLiveTiles(context, state))
+  if (!this->FindLiveTiles(context, state, entry))
   {
     return 0;
   }
   // Past this many faces, projecting them on the CPU every frame would cost
   // more than drawing them all.
-  if (this->Mesh->GetNumberOfBoundaryFaces() > MaximumFaces)
+  if (!this->Listing || this->Mesh->GetNumberOfBoundaryFaces() > MaximumFaces)
   {
     return -1;
   }

@@ -3,10 +3,13 @@
  * @brief   Which boundary faces the ray caster's later entry passes must
  *          draw: those near rays that may still enter the mesh.
  *
- * After a walk, a ray is live when it has walked at least one tet and is
- * not done: it left the mesh through a boundary face that is not on the
- * convex hull, so a further entry may exist.  The walk state is reduced on
- * the GPU to one flag per Tile x Tile pixels and read back.  Once per frame
+ * After a walk, a ray is live when the entry pass before it found a face
+ * for it and it is not done: it left the mesh through a boundary face that
+ * is not on the convex hull, so a further entry may exist.  (A ray the
+ * entry pass found nothing for never gets a face later: later passes draw
+ * fewer faces, with the same test, beyond the same point.)  The walk and
+ * entry targets are reduced on the GPU to one flag per Tile x Tile pixels
+ * and read back.  Once per frame
  * (at the first such list) the faces are projected on the CPU in double
  * precision: faces that clearly face away from the eye, or lie off the
  * frame, are never drawn, and each other face gets its window box, widened
@@ -55,31 +58,35 @@ public:
    * (p - center) / scale, seen through `mvp` (normalized frame to clip) from
    * `eye` (homogeneous; w = 0 for parallel projection), in a width x height
    * viewport whose entry pass grows faces by `growPixels`.  The window boxes
-   * are computed at the first Update() of the frame, if any.
+   * are computed at the first ListFaces() of the frame, if any.
    */
   void BeginFrame(vtkTetMesh* mesh, const double center[3], double scale, const glm::dmat4& mvp,
     const glm::dvec4& eye, int width, int height, float growPixels);
 
   /**
-   * List the faces the next entry pass must draw, from `state` (the walk's
-   * state target: steps walked in z, done in w): those near a live tile.
-   * Changes the framebuffer binding and viewport (the caller sets its own
-   * again).  Returns the number of faces listed; 0 when no further entry
-   * pass is needed; -1 when the caller must draw every face (a mesh with
-   * more than MaximumFaces boundary faces, or a GL object that could not be
-   * made: then HasFailed()).
+   * List the faces the next entry pass must draw: those near a live tile,
+   * from `state` (the walk's state target: done in w) and `entry` (the last
+   * entry pass's target: a face in x where it found one).  Changes the
+   * framebuffer binding and viewport (the caller sets its own again).
+   * Returns the number of faces listed; 0 when no further entry pass is
+   * needed; -1 when the caller must draw every face (lists switched off, a
+   * mesh with more than MaximumFaces boundary faces, or a GL object that
+   * could not be made: then HasFailed()).
    */
-  int ListFaces(vtkOpenGLRenderWindow* context, vtkTextureObject* state);
+  int ListFaces(vtkOpenGLRenderWindow* context, vtkTextureObject* state, vtkTextureObject* entry);
+
+  /** Whether ListFaces() lists faces at all (else it only finds live tiles). */
+  void SetListing(bool listing) { this->Listing = listing; }
   bool HasFailed() const { return this->Failed; }
 
   /** Boundary faces past which no list is made (CPU time per frame). */
   static constexpr vtkIdType MaximumFaces = 1 << 18;
 
-  /** Bind the face list for the entry program (after Update() listed some). */
+  /** Bind the face list for the entry program (after ListFaces() listed some). */
   void Activate(vtkShaderProgram* program);
   void Deactivate();
 
-  /** Live tiles found by the last Update(). */
+  /** Live tiles found by the last ListFaces(). */
   int GetNumberOfLiveTiles() const { return this->LiveTiles; }
 
   void ReleaseGraphicsResources(vtkWindow* window);
@@ -90,7 +97,8 @@ protected:
 
   bool Prepare(vtkOpenGLRenderWindow* context, int tilesX, int tilesY);
 
-  bool FindLiveTiles(vtkOpenGLRenderWindow* context, vtkTextureObject* state);
+  bool FindLiveTiles(
+    vtkOpenGLRenderWindow* context, vtkTextureObject* state, vtkTextureObject* entry);
   void ProjectFaces();
   enum FaceKind : unsigned char
   {
@@ -108,6 +116,7 @@ protected:
   int TilesY = 0;
   int LiveTiles = 0;
   bool Failed = false;
+  bool Listing = true;
   std::vector<unsigned char> FlagBytes;
   std::vector<int> Sums; // live tiles x < i, y < j at (i, j)
   std::vector<int> Listed;

@@ -1,8 +1,9 @@
 //VTK::System::Dec
 // TetVolume ray casting: one flag per tile of the frame, 1 where a ray in it
-// may enter the mesh again (it has walked, and is not done).  See
-// vtkTetRayCastEntryMask.
+// may enter the mesh again (the last entry pass found it a face, and it is
+// not done).  See vtkTetRayCastEntryMask.
 uniform sampler2D tetState; // (t resume, max scalar, steps, done)
+uniform sampler2D tetEntry; // (face + 1, t), 0 where the last entry pass found none
 uniform ivec2 tetStateSize;
 uniform int tetTile;
 in vec2 texCoord; // unused, but the quad's VAO binds it
@@ -16,8 +17,9 @@ void main()
   {
     for (int x = 0; x < tetTile; ++x)
     {
-      vec4 s = texelFetch(tetState, min(base + ivec2(x, y), tetStateSize - 1), 0);
-      live = s.z > 0.0 && s.w < 0.5 ? 1.0 : live;
+      ivec2 p = min(base + ivec2(x, y), tetStateSize - 1);
+      bool entered = texelFetch(tetEntry, p, 0).x > 0.5;
+      live = entered && texelFetch(tetState, p, 0).w < 0.5 ? 1.0 : live;
     }
   }
   gl_FragData[0] = vec4(texCoord.x >= -1.0 ? live : 1.0); // (texCoord: keeps the input)

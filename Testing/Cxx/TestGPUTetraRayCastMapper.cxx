@@ -11,6 +11,7 @@
 #include "vtkDataSet.h"
 #include "vtkFloatArray.h"
 #include "vtkGPUTetraRayCastMapper.h"
+#include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPointDataToCellData.h"
@@ -71,6 +72,38 @@ int TestGPUTetraRayCastMapper(int argc, char* argv[])
   if (!tetvolume_test::MatchesBaseline(window, argc, argv, 40.0, 64.0))
   {
     ++failures;
+  }
+
+  // The entry passes' face lists change how much is drawn, never the image
+  // (non-convex SPX and the torus need several peels).
+  {
+    vtkGPUTetraRayCastMapper* spx = vtkGPUTetraRayCastMapper::SafeDownCast(g.Mappers[1]);
+    vtkGPUTetraRayCastMapper* torus = vtkGPUTetraRayCastMapper::SafeDownCast(g.Mappers[2]);
+    vtkSmartPointer<vtkImageData> images[2];
+    vtkIdType visited[2];
+    int passes[2];
+    for (int off = 0; off < 2; ++off)
+    {
+      const int mode = off ? vtkGPUTetraRayCastMapper::ENTRY_FACE_LISTS_OFF
+                           : vtkGPUTetraRayCastMapper::ENTRY_FACE_LISTS_ON;
+      spx->SetEntryFaceLists(mode);
+      torus->SetEntryFaceLists(mode);
+      window->Render();
+      images[off] = tetvolume_test::GrabWindow(window);
+      visited[off] = spx->GetLastTetsVisited() + torus->GetLastTetsVisited();
+      passes[off] = spx->GetLastEntryPasses() + torus->GetLastEntryPasses();
+    }
+    const tetvolume_test::ImageError e = tetvolume_test::CompareImages(images[0], images[1]);
+    std::cout << "entry face lists on / off: max difference " << e.MaxError << "/255, tets visited "
+              << visited[0] << " / " << visited[1] << ", entry passes " << passes[0] << " / "
+              << passes[1] << "\n";
+    if (e.MaxError != 0 || visited[0] != visited[1] || passes[0] != passes[1] || passes[0] < 4)
+    {
+      std::cerr << "FAILED: the entry face lists changed the picture or the passes\n";
+      ++failures;
+    }
+    spx->SetEntryFaceLists(vtkGPUTetraRayCastMapper::ENTRY_FACE_LISTS_AUTOMATIC);
+    torus->SetEntryFaceLists(vtkGPUTetraRayCastMapper::ENTRY_FACE_LISTS_AUTOMATIC);
   }
 
   // Moving the camera uploads nothing; new scalars upload only the scalars.
