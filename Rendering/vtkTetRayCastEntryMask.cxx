@@ -217,7 +217,7 @@ bool vtkTetRayCastEntryMask::FindLiveTiles(
   glReadPixels(0, 0, this->TilesX, this->TilesY, GL_RED, GL_UNSIGNED_BYTE, this->FlagBytes.data());
   const size_t row = static_cast<size_t>(this->TilesX) + 1;
   this->Sums.assign(row * (this->TilesY + 1), 0);
-  this->LiveTiles = 0;
+  int live = 0;
   for (int y = 0; y < this->TilesY; ++y)
   {
     int rowSum = 0;
@@ -226,9 +226,9 @@ bool vtkTetRayCastEntryMask::FindLiveTiles(
       rowSum += this->FlagBytes[static_cast<size_t>(y) * this->TilesX + x] != 0 ? 1 : 0;
       this->Sums[(y + 1) * row + x + 1] = this->Sums[y * row + x + 1] + rowSum;
     }
-    this->LiveTiles += rowSum;
+    live += rowSum;
   }
-  return this->LiveTiles > 0;
+  return live > 0;
 }
 
 //------------------------------------------------------------------------------

@@ -86,9 +86,6 @@ public:
   void Activate(vtkShaderProgram* program);
   void Deactivate();
 
-  /** Live tiles found by the last ListFaces(). */
-  int GetNumberOfLiveTiles() const { return this->LiveTiles; }
-
   void ReleaseGraphicsResources(vtkWindow* window);
 
 protected:
@@ -114,7 +111,6 @@ protected:
   vtkSmartPointer<vtkTetBufferTexture> FaceList;
   int TilesX = 0;
   int TilesY = 0;
-  int LiveTiles = 0;
   bool Failed = false;
   bool Listing = true;
   std::vector<unsigned char> FlagBytes;

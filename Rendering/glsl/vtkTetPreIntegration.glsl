@@ -44,34 +44,6 @@ float tetLookupPsi(float d0, float d1)
   return textureLod(tetPsiTable, (x + 0.5) * (1.0 / tetPsiSize), 0.0).r;
 }
 
-// Optical depths d0, d1 at the ends of a piece within TF interval `a` whose
-// scalars lie x0, x1 above the interval's low end, over world length l.  A
-// piece too thick for the table keeps only its first part (nearly opaque,
-// so the ray ends right after it): x1 and d1 move to where it is cut, and
-// the fraction kept is returned (1: all of it).
-float tetPieceDepths(vec4 a, float x0, inout float x1, float l, out float d0, out float d1)
-{
-  d0 = max(a.z + x0 * a.w, 0.0) * l;
-  d1 = max(a.z + x1 * a.w, 0.0) * l;
-  float dmax = max(d0, d1);
-  bool split = dmax > tetMaxPieceDepth;
-  float f = split ? tetMaxPieceDepth / dmax : 1.0;
-  x1 = split ? mix(x0, x1, f) : x1;
-  d0 *= f;
-  d1 = split ? max(a.z + x1 * a.w, 0.0) * l * f : d1;
-  return f;
-}
-
-// Composite one piece within a TF interval, colour running linearly from cu
-// to cv and optical depth from du to dv, onto acc.
-void tetCompositeInterval(vec3 cu, vec3 cv, float du, float dv, inout vec4 acc)
-{
-  float t = exp(-0.5 * (du + dv));
-  vec3 e = cu - cv * t + (cv - cu) * tetLookupPsi(du, dv);
-  float remaining = 1.0 - acc.a;
-  acc += vec4(remaining * e, remaining * (1.0 - t));
-}
-
 // Composite the segment whose scalar runs linearly from sf to sb over world
 // length len onto acc (premultiplied, front to back).  interval: any
 // interval index on entry (the nearer to sf's, the fewer iterations), the
@@ -104,14 +76,25 @@ void tetIntegrateSegment(float sf, float sb, float len, inout vec4 acc, inout in
     float l = len * (r1 - r);
     float xu = u - a.x;
     float xv = v - a.x;
-    float du;
-    float dv;
-    float f = tetPieceDepths(a, xu, xv, l, du, dv);
-    bool split = f < 1.0;
-    v = split ? xv + a.x : v;
+    float du = max(a.z + xu * a.w, 0.0) * l;
+    float dv = max(a.z + xv * a.w, 0.0) * l;
+    // A piece too thick for the table: its first part only (nearly opaque,
+    // so the ray ends right after it).
+    float dmax = max(du, dv);
+    bool split = dmax > tetMaxPieceDepth;
+    float f = split ? tetMaxPieceDepth / dmax : 1.0;
+    v = split ? mix(u, v, f) : v;
     r1 = split ? mix(r, r1, f) : r1;
+    xv = split ? v - a.x : xv;
+    du *= f;
+    dv = split ? max(a.z + xv * a.w, 0.0) * l * f : dv;
     last = last && !split;
-    tetCompositeInterval(c.rgb + xu * dc.rgb, c.rgb + xv * dc.rgb, du, dv, acc);
+    vec3 cu = c.rgb + xu * dc.rgb;
+    vec3 cv = c.rgb + xv * dc.rgb;
+    float t = exp(-0.5 * (du + dv));
+    vec3 e = cu - cv * t + (cv - cu) * tetLookupPsi(du, dv);
+    float remaining = 1.0 - acc.a;
+    acc += vec4(remaining * e, remaining * (1.0 - t));
     if (last || 1.0 - acc.a < 1.0e-6)
     {
       break;
