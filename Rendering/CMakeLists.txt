@@ -9,6 +9,8 @@ set(tetvolume_shaders
   glsl/vtkTetCompositeFS.glsl
   glsl/vtkTetProjectionVS.glsl
   glsl/vtkTetProjectionFS.glsl
+  glsl/vtkTetScalarMergeVS.glsl
+  glsl/vtkTetScalarMergeFS.glsl
   )
 set(tetvolume_shader_sources)
 set(tetvolume_shader_headers)
@@ -38,10 +40,11 @@ set(classes
   vtkTetVolumeReference
   )
 
-# Helpers of one mapper, with GLM in their interface: neither installed nor
-# wrapped.
+# Helpers of one class (GLM in an interface, or GL internals): neither
+# installed nor wrapped.
 set(private_classes
   vtkTetRayCastEntryMask
+  vtkTetScalarMerge
   )
 
 vtk_module_add_module(TetVolume::RenderingTetVolume

@@ -26,8 +26,6 @@ GLenum InternalFormat(int format)
       return GL_RGBA32F;
     case vtkTetBufferTexture::R32I:
       return GL_R32I;
-    case vtkTetBufferTexture::RGB32F:
-      return GL_RGB32F;
     default:
       return GL_RGBA32I;
   }
@@ -49,14 +47,7 @@ vtkTetBufferTexture::~vtkTetBufferTexture()
 //------------------------------------------------------------------------------
 int vtkTetBufferTexture::GetTexelBytes(int format)
 {
-  return (format == R32F || format == R32I) ? 4 : (format == RGB32F ? 12 : 16);
-}
-
-//------------------------------------------------------------------------------
-bool vtkTetBufferTexture::SupportsRGB32F(vtkOpenGLRenderWindow* context)
-{
-  context->MakeCurrent();
-  return GLEW_VERSION_4_0 || GLEW_ARB_texture_buffer_object_rgb32;
+  return (format == R32F || format == R32I) ? 4 : 16;
 }
 
 //------------------------------------------------------------------------------

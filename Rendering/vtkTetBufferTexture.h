@@ -33,12 +33,8 @@ public:
     R32F,
     RGBA32F,
     R32I,
-    RGBA32I,
-    RGB32F // needs OpenGL 4.0 or ARB_texture_buffer_object_rgb32
+    RGBA32I
   };
-
-  /** Whether the context takes RGB32F buffer textures. */
-  static bool SupportsRGB32F(vtkOpenGLRenderWindow* context);
 
   /** Bytes per texel of a format. */
   static int GetTexelBytes(int format);
@@ -59,6 +55,9 @@ public:
   int GetTextureUnit() const { return this->TextureUnit; }
 
   void ReleaseGraphicsResources(vtkWindow* window);
+
+  /** The GL buffer object behind the texture (0 before an upload). */
+  unsigned int GetBufferHandle() const { return this->Buffer; }
 
   /** Bytes held on the GPU. */
   vtkIdType GetBytes() const { return this->Bytes; }

@@ -1,16 +1,35 @@
 #include "vtkTetMeshBuffers.h"
 
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkShaderProgram.h"
 #include "vtkTetBufferTexture.h"
 #include "vtkTetMesh.h"
+#include "vtkTetScalarMerge.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 
 vtkStandardNewMacro(vtkTetMeshBuffers);
+
+namespace
+{
+bool GPUScalarMerge = true;
+}
+
+//------------------------------------------------------------------------------
+void vtkTetMeshBuffers::SetGPUScalarMerge(bool enabled)
+{
+  GPUScalarMerge = enabled;
+}
+
+//------------------------------------------------------------------------------
+bool vtkTetMeshBuffers::GetGPUScalarMerge()
+{
+  return GPUScalarMerge;
+}
 
 //------------------------------------------------------------------------------
 vtkTetMeshBuffers::vtkTetMeshBuffers()
@@ -21,13 +40,39 @@ vtkTetMeshBuffers::vtkTetMeshBuffers()
   this->Neighbors = vtkSmartPointer<vtkTetBufferTexture>::New();
   this->Vertices = vtkSmartPointer<vtkTetBufferTexture>::New();
   this->Boundary = vtkSmartPointer<vtkTetBufferTexture>::New();
+  this->ScalarMerge = vtkSmartPointer<vtkTetScalarMerge>::New();
 }
 
 vtkTetMeshBuffers::~vtkTetMeshBuffers() = default;
 
 //------------------------------------------------------------------------------
-bool vtkTetMeshBuffers::UploadGeometry(
-  vtkOpenGLRenderWindow* context, vtkTetMesh* mesh, int layout)
+bool vtkTetMeshBuffers::UploadPoints(
+  vtkOpenGLRenderWindow* context, vtkTetMesh* mesh, const std::vector<float>* pointScalars)
+{
+  const std::vector<double>& pts = mesh->GetPoints();
+  const size_t numPoints = pts.size() / 3;
+  std::vector<float> points(4 * numPoints);
+  for (size_t i = 0; i < numPoints; ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const double v = (pts[3 * i + k] - this->Center[k]) / this->Scale;
+      points[4 * i + k] = std::isfinite(v) ? static_cast<float>(v) : 0.0f;
+    }
+    points[4 * i + 3] = pointScalars && i < pointScalars->size() ? (*pointScalars)[i] : 0.0f;
+  }
+  if (!this->Points->Upload(context, points.data(), numPoints, vtkTetBufferTexture::RGBA32F))
+  {
+    this->LastError = std::string("the mesh's points ") + this->Points->GetLastError();
+    return false;
+  }
+  this->LastUploadBytes += this->Points->GetBytes();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkTetMeshBuffers::UploadGeometry(vtkOpenGLRenderWindow* context, vtkTetMesh* mesh,
+  int layout, const std::vector<float>* pointScalars)
 {
   const double* b = mesh->GetBounds();
   double extent = 0.0;
@@ -37,27 +82,14 @@ bool vtkTetMeshBuffers::UploadGeometry(
     extent = std::max(extent, b[2 * i + 1] - b[2 * i]);
   }
   this->Scale = (extent > 0.0 && std::isfinite(extent)) ? 0.5 * extent : 1.0;
-
-  const std::vector<double>& pts = mesh->GetPoints();
-  std::vector<float> points(pts.size());
-  for (size_t i = 0; i < pts.size(); ++i)
+  if (!this->UploadPoints(context, mesh, pointScalars))
   {
-    const double v = (pts[i] - this->Center[i % 3]) / this->Scale;
-    points[i] = std::isfinite(v) ? static_cast<float>(v) : 0.0f;
+    return false;
   }
   auto fail = [this](const char* what, vtkTetBufferTexture* buffer) {
     this->LastError = std::string("the mesh's ") + what + " " + buffer->GetLastError();
     return false;
   };
-  // One fetch per point instead of three where the GL allows it.
-  this->PointsPacked = vtkTetBufferTexture::SupportsRGB32F(context);
-  const bool uploaded = this->PointsPacked
-    ? this->Points->Upload(context, points.data(), points.size() / 3, vtkTetBufferTexture::RGB32F)
-    : this->Points->Upload(context, points.data(), points.size(), vtkTetBufferTexture::R32F);
-  if (!uploaded)
-  {
-    return fail("points", this->Points);
-  }
 
   const auto& tets = mesh->GetTets();
   const size_t numTets = tets.size();
@@ -147,8 +179,59 @@ bool vtkTetMeshBuffers::UploadGeometry(
     }
     this->NumberOfBoundaryFaces = static_cast<vtkIdType>(faces.size());
   }
+  for (vtkTetBufferTexture* t : { this->TetXor.Get(), this->Neighbors.Get(), this->Vertices.Get(),
+         this->Boundary.Get() })
+  {
+    this->LastUploadBytes += t->GetBytes();
+  }
   ++this->GeometryUploads;
   return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkTetMeshBuffers::UploadScalars(vtkOpenGLRenderWindow* context, vtkTetMesh* mesh,
+  const std::vector<float>& values, bool cellScalars, bool geometryUploaded)
+{
+  if (cellScalars)
+  {
+    if (!this->Scalars->Upload(context, values.data(), values.size(), vtkTetBufferTexture::R32F))
+    {
+      this->LastError = std::string("the scalars ") + this->Scalars->GetLastError();
+      return false;
+    }
+    this->LastUploadBytes += this->Scalars->GetBytes();
+    return true;
+  }
+  this->Scalars->ReleaseGraphicsResources(context); // point scalars live in the points' w
+  if (geometryUploaded)
+  {
+    return true; // UploadGeometry() wrote them
+  }
+  // Only the scalars travel; the GPU writes them into a new points buffer.
+  const vtkIdType numPoints = mesh->GetNumberOfPoints();
+  vtkNew<vtkTetBufferTexture> staging;
+  auto merged = vtkSmartPointer<vtkTetBufferTexture>::New();
+  if (!staging->Upload(context, values.data(), values.size(), vtkTetBufferTexture::R32F))
+  {
+    this->LastError = std::string("the scalars ") + staging->GetLastError();
+    return false;
+  }
+  this->LastUploadBytes += 4 * static_cast<vtkIdType>(values.size());
+  const bool ok = GPUScalarMerge && static_cast<vtkIdType>(values.size()) == numPoints &&
+    merged->Upload(context, nullptr, values.size(), vtkTetBufferTexture::RGBA32F) &&
+    this->ScalarMerge->Merge(context, this->Points, staging, merged, numPoints);
+  staging->ReleaseGraphicsResources(context);
+  if (ok)
+  {
+    this->Points->ReleaseGraphicsResources(context);
+    this->Points = merged;
+    return true;
+  }
+  merged->ReleaseGraphicsResources(context);
+  // No GPU pass (or no memory for a second buffer): the points travel too.
+  vtkDebugMacro("Scalar merge failed (" << this->ScalarMerge->GetLastError()
+                                        << "); uploading the points with the scalars.");
+  return this->UploadPoints(context, mesh, &values);
 }
 
 //------------------------------------------------------------------------------
@@ -160,21 +243,12 @@ bool vtkTetMeshBuffers::Update(vtkOpenGLRenderWindow* context, vtkTetMesh* mesh,
   const bool contextChanged = !this->Points->IsReady(context);
   const bool geometryChanged = contextChanged || mesh != this->LastMesh ||
     mesh->GetMTime() != this->LastMeshTime || layout != this->LastLayout;
-  if (geometryChanged)
+  const bool scalarsChanged =
+    geometryChanged || scalarsTime != this->LastScalarsTime || cellScalars != this->CellScalars;
+  std::vector<float> values;
+  if (scalarsChanged)
   {
-    if (!this->UploadGeometry(context, mesh, layout))
-    {
-      this->LastMesh = nullptr;
-      return false;
-    }
-    this->LastMesh = mesh;
-    this->LastMeshTime = mesh->GetMTime();
-    this->LastLayout = layout;
-    this->LastUploadBytes += this->GetGPUMemoryBytes() - this->Scalars->GetBytes();
-  }
-  if (geometryChanged || scalarsTime != this->LastScalarsTime || cellScalars != this->CellScalars)
-  {
-    std::vector<float> values(scalars);
+    values = scalars;
     for (float& v : values)
     {
       if (!std::isfinite(v))
@@ -182,15 +256,28 @@ bool vtkTetMeshBuffers::Update(vtkOpenGLRenderWindow* context, vtkTetMesh* mesh,
         v = MissingScalar;
       }
     }
-    if (!this->Scalars->Upload(context, values.data(), values.size(), vtkTetBufferTexture::R32F))
+  }
+  if (geometryChanged)
+  {
+    this->LastScalarsTime = 0;
+    if (!this->UploadGeometry(context, mesh, layout, cellScalars ? nullptr : &values))
     {
-      this->LastError = std::string("the scalars ") + this->Scalars->GetLastError();
+      this->LastMesh = nullptr;
+      return false;
+    }
+    this->LastMesh = mesh;
+    this->LastMeshTime = mesh->GetMTime();
+    this->LastLayout = layout;
+  }
+  if (scalarsChanged)
+  {
+    if (!this->UploadScalars(context, mesh, values, cellScalars, geometryChanged))
+    {
       this->LastScalarsTime = 0;
       return false;
     }
     this->LastScalarsTime = scalarsTime;
     this->CellScalars = cellScalars;
-    this->LastUploadBytes += this->Scalars->GetBytes();
     ++this->ScalarUploads;
   }
   return true;
@@ -199,7 +286,7 @@ bool vtkTetMeshBuffers::Update(vtkOpenGLRenderWindow* context, vtkTetMesh* mesh,
 //------------------------------------------------------------------------------
 std::string vtkTetMeshBuffers::GetShaderDefines() const
 {
-  std::string defines = this->PointsPacked ? "#define TET_POINTS_RGB32F\n" : "";
+  std::string defines;
   if (this->TopologyPacked && (this->LastLayout & WALK))
   {
     defines += "#define TET_PACKED_TOPOLOGY\n";
@@ -255,6 +342,7 @@ void vtkTetMeshBuffers::ReleaseGraphicsResources(vtkWindow* window)
   {
     b->ReleaseGraphicsResources(window);
   }
+  this->ScalarMerge->ReleaseGraphicsResources(window);
   this->LastMesh = nullptr;
   this->LastScalarsTime = 0;
 }

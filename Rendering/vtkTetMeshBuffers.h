@@ -3,12 +3,13 @@
  * @brief   A vtkTetMesh and its scalars on the GPU, in compact buffer textures.
  *
  * What each mapper reads (it asks for a layout):
- *  - tetPoints (RGB32F where the GL has it, else R32F, 3 per point):
- *    coordinates in a normalized frame,
+ *  - tetPoints (RGBA32F): per point its coordinates in a normalized frame,
  *    (p - center) / scale, so float keeps its precision for meshes far from
- *    the origin or at extreme scales (1e30, 1e-30);
- *  - tetScalars (R32F): per point, or per tet for cell scalars; NaN and Inf
- *    become a sentinel above 1e38 that the shaders treat as transparent;
+ *    the origin or at extreme scales (1e30, 1e-30), and its scalar (0 for
+ *    cell scalars): a vertex is one fetch;
+ *  - tetScalars (R32F): per tet, for cell scalars only.  NaN and Inf
+ *    scalars become a sentinel above 1e38 that the shaders treat as
+ *    transparent;
  *  - WALK layout (ray casting): per tet the XOR of its four vertex ids and
  *    the neighbour across the face opposite each vertex, in ascending
  *    vertex-id order.  A ray that entered through a known face knows three
@@ -21,7 +22,8 @@
  *  - BOUNDARY layout: tetBoundary (RGBA32I) per boundary face, (tet, a, b, c)
  *    with a b c counter-clockwise seen from outside.
  * Geometry and topology are uploaded when the mesh changes, the scalars
- * alone when only they change.
+ * alone when only they change (new point scalars then reach the points
+ * buffer by a GPU pass, vtkTetScalarMerge).
  */
 
 #ifndef vtkTetMeshBuffers_h
@@ -38,6 +40,7 @@ class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
 class vtkTetBufferTexture;
 class vtkTetMesh;
+class vtkTetScalarMerge;
 class vtkWindow;
 
 class VTKRENDERINGTETVOLUME_EXPORT vtkTetMeshBuffers : public vtkObject
@@ -82,12 +85,6 @@ public:
   double GetScale() const { return this->Scale; }
   ///@}
 
-  /**
-   * Whether the points are one RGB32F texel each (shaders then need
-   * "#define TET_POINTS_RGB32F", see GetShaderDefines()).
-   */
-  bool GetPointsPacked() const { return this->PointsPacked; }
-
   /** Preprocessor lines the shaders reading these buffers need. */
   std::string GetShaderDefines() const;
 
@@ -97,6 +94,16 @@ public:
   /** Bytes the last Update() uploaded (0 when nothing changed). */
   vtkIdType GetLastUploadBytes() const { return this->LastUploadBytes; }
 
+  ///@{
+  /**
+   * Whether new point scalars are merged into the points buffer on the GPU
+   * (default) rather than uploaded with the points: off only for tests of
+   * that fallback, which is what happens where the GPU pass fails.
+   */
+  static void SetGPUScalarMerge(bool enabled);
+  static bool GetGPUScalarMerge();
+  ///@}
+
   /** How often each part was uploaded, for tests of what gets re-uploaded. */
   int GetGeometryUploads() const { return this->GeometryUploads; }
   int GetScalarUploads() const { return this->ScalarUploads; }
@@ -105,7 +112,13 @@ protected:
   vtkTetMeshBuffers();
   ~vtkTetMeshBuffers() override;
 
-  bool UploadGeometry(vtkOpenGLRenderWindow* context, vtkTetMesh* mesh, int layout);
+  // pointScalars: the values for the points' w, or null (cell scalars).
+  bool UploadGeometry(vtkOpenGLRenderWindow* context, vtkTetMesh* mesh, int layout,
+    const std::vector<float>* pointScalars);
+  bool UploadPoints(
+    vtkOpenGLRenderWindow* context, vtkTetMesh* mesh, const std::vector<float>* pointScalars);
+  bool UploadScalars(vtkOpenGLRenderWindow* context, vtkTetMesh* mesh,
+    const std::vector<float>& values, bool cellScalars, bool geometryUploaded);
 
   vtkSmartPointer<vtkTetBufferTexture> Points;
   vtkSmartPointer<vtkTetBufferTexture> Scalars;
@@ -113,13 +126,13 @@ protected:
   vtkSmartPointer<vtkTetBufferTexture> Neighbors;
   vtkSmartPointer<vtkTetBufferTexture> Vertices;
   vtkSmartPointer<vtkTetBufferTexture> Boundary;
+  vtkSmartPointer<vtkTetScalarMerge> ScalarMerge;
 
   vtkTetMesh* LastMesh = nullptr;
   vtkMTimeType LastMeshTime = 0;
   int LastLayout = 0;
   vtkMTimeType LastScalarsTime = 0;
   bool CellScalars = false;
-  bool PointsPacked = false;
   bool TopologyPacked = false;
   vtkIdType NumberOfBoundaryFaces = 0;
   double Center[3] = { 0, 0, 0 };

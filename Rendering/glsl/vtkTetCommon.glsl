@@ -1,7 +1,7 @@
 // TetVolume: mesh access and pixel rays, shared by every TetVolume shader.
 // Positions are in the normalized mesh frame of vtkTetMeshBuffers.
-uniform samplerBuffer tetPoints;  // x y z per point (RGB32F, or one float per texel)
-uniform samplerBuffer tetScalars; // per point, or per tet with TET_CELL_SCALARS
+uniform samplerBuffer tetPoints;  // (x, y, z, point scalar) per point (RGBA32F)
+uniform samplerBuffer tetScalars; // per tet, with TET_CELL_SCALARS
 uniform mat4 tetInvMVP;           // clip space -> normalized mesh frame
 uniform vec2 tetViewportSize;
 uniform sampler2D tetOpaqueDepth; // window depth of the opaque geometry
@@ -11,18 +11,17 @@ const float tetMissingScalar = 1.0e38;
 
 vec3 tetPoint(int v)
 {
-#ifdef TET_POINTS_RGB32F
   return texelFetch(tetPoints, v).xyz;
-#else
-  int i = 3 * v;
-  return vec3(texelFetch(tetPoints, i).r, texelFetch(tetPoints, i + 1).r,
-    texelFetch(tetPoints, i + 2).r);
-#endif
 }
 
+// The scalar of point i, or of tet i with TET_CELL_SCALARS.
 float tetScalar(int i)
 {
+#ifdef TET_CELL_SCALARS
   return texelFetch(tetScalars, i).r;
+#else
+  return texelFetch(tetPoints, i).w;
+#endif
 }
 
 // The pixel's ray: O on the near plane (t = 0), O + D on the far plane
@@ -100,12 +99,13 @@ TetVertex tetVertex(int id, int tet)
 {
   TetVertex v;
   v.id = id;
-  vec3 r = tetPoint(id) - rayO;
+  vec4 p = texelFetch(tetPoints, id); // the point and its scalar: one fetch
+  vec3 r = p.xyz - rayO;
   v.q = vec2(dot(r, rayE1), dot(r, rayE2));
 #ifdef TET_CELL_SCALARS
   v.s = tetScalar(tet);
 #else
-  v.s = tetScalar(id);
+  v.s = p.w;
 #endif
   v.t = dot(r, rayD) * rayInvDD;
   return v;

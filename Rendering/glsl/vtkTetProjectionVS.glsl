@@ -32,14 +32,19 @@ void main()
   int corner = gl_VertexID - 4 * slot;
   int tet = texelFetch(tetOrder, slot).r;
   ivec4 v = texelFetch(tetVertices, tet);
-  vec3 p0 = tetPoint(v.x);
-  vec3 p1 = tetPoint(v.y);
-  vec3 p2 = tetPoint(v.z);
-  vec3 p3 = tetPoint(v.w);
+  // A point and its scalar are one texel.
+  vec4 q0 = texelFetch(tetPoints, v.x);
+  vec4 q1 = texelFetch(tetPoints, v.y);
+  vec4 q2 = texelFetch(tetPoints, v.z);
+  vec4 q3 = texelFetch(tetPoints, v.w);
+  vec3 p0 = q0.xyz;
+  vec3 p1 = q1.xyz;
+  vec3 p2 = q2.xyz;
+  vec3 p3 = q3.xyz;
 #ifdef TET_CELL_SCALARS
   vec4 s = vec4(tetScalar(tet));
 #else
-  vec4 s = vec4(tetScalar(v.x), tetScalar(v.y), tetScalar(v.z), tetScalar(v.w));
+  vec4 s = vec4(q0.w, q1.w, q2.w, q3.w);
 #endif
 
   // Barycentric gradients: the rows of the inverse edge matrix.  They are

@@ -17,10 +17,11 @@
 #include "vtkPointDataToCellData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
-#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkRenderWindow.h"
 #include "vtkSphereSource.h"
 #include "vtkTetMesh.h"
+#include "vtkTetMeshBuffers.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -115,8 +116,12 @@ int TestGPUTetraRayCastMapper(int argc, char* argv[])
               << " bytes\n";
     ++failures;
   }
+  const vtkSmartPointer<vtkImageData> before = tetvolume_test::GrabWindow(window);
   vtkDataArray* scalars = lox->GetPointData()->GetScalars();
-  scalars->SetComponent(0, 0, scalars->GetComponent(0, 0) * 1.5);
+  for (vtkIdType i = 0; i < scalars->GetNumberOfTuples(); ++i)
+  {
+    scalars->SetComponent(i, 0, scalars->GetComponent(i, 0) * 0.8);
+  }
   scalars->Modified();
   window->Render();
   const vtkIdType expected = 4 * lox->GetNumberOfPoints();
@@ -124,6 +129,36 @@ int TestGPUTetraRayCastMapper(int argc, char* argv[])
   {
     std::cerr << "FAILED: new scalars uploaded " << convex.Mapper->GetLastBytesUploaded()
               << " bytes, expected " << expected << " (the scalars alone)\n";
+    ++failures;
+  }
+  // The GPU put them into the points buffer (vtkTetScalarMerge): the same
+  // picture as after a full upload, and not the old one.
+  const vtkSmartPointer<vtkImageData> merged = tetvolume_test::GrabWindow(window);
+  convex.Mapper->ReleaseGraphicsResources(window);
+  window->Render();
+  const vtkSmartPointer<vtkImageData> full = tetvolume_test::GrabWindow(window);
+  const double changed = tetvolume_test::CompareImages(before, merged).MaxError;
+  const double sameAsFull = tetvolume_test::CompareImages(merged, full).MaxError;
+  std::cout << "new scalars: " << changed << "/255 from the old picture, " << sameAsFull
+            << "/255 from a full upload's\n";
+  if (!(changed > 16) || sameAsFull != 0)
+  {
+    std::cerr << "FAILED: the scalars merged on the GPU give a different picture\n";
+    ++failures;
+  }
+  // Without the GPU pass the points travel with the scalars: same picture.
+  vtkTetMeshBuffers::SetGPUScalarMerge(false);
+  scalars->Modified();
+  window->Render();
+  vtkTetMeshBuffers::SetGPUScalarMerge(true);
+  const vtkIdType fallbackBytes = convex.Mapper->GetLastBytesUploaded();
+  const double fallbackError =
+    tetvolume_test::CompareImages(full, tetvolume_test::GrabWindow(window)).MaxError;
+  std::cout << "scalar merge off: " << fallbackBytes << " bytes uploaded, " << fallbackError
+            << "/255 from a full upload's picture\n";
+  if (fallbackBytes != 4 * expected + expected || fallbackError != 0)
+  {
+    std::cerr << "FAILED: the fallback for the scalar merge\n";
     ++failures;
   }
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;
