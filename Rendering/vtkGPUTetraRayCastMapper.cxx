@@ -547,8 +547,11 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     std::vector<float> steps(static_cast<size_t>(width) * height);
     gl.WalkFBO[cur]->Bind(GL_READ_FRAMEBUFFER);
     gl.WalkFBO[cur]->ActivateReadBuffer(1);
+    GLint packAlignment = 4;
+    ostate->vtkglGetIntegerv(GL_PACK_ALIGNMENT, &packAlignment);
     ostate->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
     glReadPixels(0, 0, width, height, GL_BLUE, GL_FLOAT, steps.data());
+    ostate->vtkglPixelStorei(GL_PACK_ALIGNMENT, packAlignment);
     double total = 0.0;
     for (float s : steps)
     {

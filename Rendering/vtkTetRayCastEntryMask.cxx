@@ -33,13 +33,16 @@ bool vtkTetRayCastEntryMask::Prepare(vtkOpenGLRenderWindow* context, int tilesX,
     this->ReleaseGraphicsResources(this->Context);
     this->Context = context;
   }
-  if (!this->Quad || !this->Quad->Program)
+  if (!this->Quad)
   {
+    // Built once per context: a shader that does not compile stays failed
+    // (the entry passes then draw every face) rather than recompiling each
+    // peel.
     this->Quad = std::make_unique<vtkOpenGLQuadHelper>(context, nullptr, vtkTetRayCastMaskFS, "");
-    if (!this->Quad->Program)
-    {
-      return false;
-    }
+  }
+  if (!this->Quad->Program)
+  {
+    return false;
   }
   if (this->FlagsFBO && tilesX == this->TilesX && tilesY == this->TilesY)
   {
@@ -213,8 +216,11 @@ bool vtkTetRayCastEntryMask::FindLiveTiles(
   this->FlagBytes.resize(static_cast<size_t>(this->TilesX) * this->TilesY);
   this->FlagsFBO->Bind(GL_READ_FRAMEBUFFER);
   this->FlagsFBO->ActivateReadBuffer(0);
+  GLint packAlignment = 4;
+  ostate->vtkglGetIntegerv(GL_PACK_ALIGNMENT, &packAlignment);
   ostate->vtkglPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, this->TilesX, this->TilesY, GL_RED, GL_UNSIGNED_BYTE, this->FlagBytes.data());
+  ostate->vtkglPixelStorei(GL_PACK_ALIGNMENT, packAlignment);
   const size_t row = static_cast<size_t>(this->TilesX) + 1;
   this->Sums.assign(row * (this->TilesY + 1), 0);
   int live = 0;
