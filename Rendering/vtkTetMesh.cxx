@@ -16,9 +16,11 @@
 #include <glm/glm.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <unordered_map>
 
 vtkStandardNewMacro(vtkTetMesh);
@@ -518,11 +520,13 @@ void vtkTetMesh::FindHullFaces()
       }
     }
   }
-  // The hull's vertices are boundary vertices: only those are tested, binned
-  // in a grid whose cells are skipped whole when their box lies behind the
-  // plane.  A face on the hull still visits every cell in front of its
-  // plane's neighbourhood; one inside the hull stops at the first point in
-  // front, which is usually near.
+  // The hull's vertices are boundary vertices: only those are tested, in a
+  // kd-tree whose nodes are skipped whole when their box lies behind the
+  // plane.  A face inside the hull stops at the first point in front, which
+  // is usually near; one on the hull descends only into boxes its plane
+  // cuts.  Faces of one flat side share a plane and its verdict: an oblique
+  // side's boxes all cut it, and testing its points once per face would
+  // cost the square of their number.
   std::vector<int> ids;
   ids.reserve(3 * numFaces);
   for (int bf : this->BoundaryFaces)
@@ -538,62 +542,87 @@ void vtkTetMesh::FindHullFaces()
   {
     return;
   }
-  glm::dvec3 lo = point(ids[0]);
-  glm::dvec3 hi = lo;
-  for (int v : ids)
+  std::vector<glm::dvec3> pts(ids.size());
+  for (size_t i = 0; i < ids.size(); ++i)
   {
-    lo = glm::min(lo, point(v));
-    hi = glm::max(hi, point(v));
+    pts[i] = point(ids[i]);
   }
-  const double size = std::max(glm::length(hi - lo), std::numeric_limits<double>::min());
-  const int cellsPerAxis = std::max(1,
-    std::min(16, static_cast<int>(std::cbrt(static_cast<double>(ids.size()) / 16.0))));
-  const int numCells = cellsPerAxis * cellsPerAxis * cellsPerAxis;
-  // Past this much work the classification would cost more than it saves:
-  // no face is marked, which only means rays leaving the mesh look further.
-  if (static_cast<double>(numFaces) * numCells > 4.0e8)
+  struct Node
   {
-    return;
-  }
-  const glm::dvec3 extent = glm::max(hi - lo, glm::dvec3(1e-300));
-  auto cellOf = [&](const glm::dvec3& p) {
-    glm::ivec3 c(glm::clamp(glm::dvec3(cellsPerAxis) * (p - lo) / extent, glm::dvec3(0.0),
-      glm::dvec3(cellsPerAxis - 1)));
-    return (c.z * cellsPerAxis + c.y) * cellsPerAxis + c.x;
+    glm::dvec3 Centre, Half;
+    int Begin, End, Child; // children Child and Child + 1; -1: a leaf
   };
-  // Points by cell (counting sort), and each cell's box.
-  std::vector<int> start(numCells + 1, 0);
-  for (int v : ids)
+  std::vector<Node> nodes;
+  nodes.push_back({ glm::dvec3(0.0), glm::dvec3(0.0), 0, static_cast<int>(pts.size()), -1 });
+  for (size_t i = 0; i < nodes.size(); ++i)
   {
-    ++start[cellOf(point(v)) + 1];
-  }
-  for (int c = 0; c < numCells; ++c)
-  {
-    start[c + 1] += start[c];
-  }
-  std::vector<glm::dvec3> sorted(ids.size());
-  std::vector<int> fill(start.begin(), start.end() - 1);
-  std::vector<glm::dvec3> boxLo(numCells, glm::dvec3(std::numeric_limits<double>::max()));
-  std::vector<glm::dvec3> boxHi(numCells, glm::dvec3(-std::numeric_limits<double>::max()));
-  for (int v : ids)
-  {
-    const glm::dvec3 p = point(v);
-    const int c = cellOf(p);
-    sorted[fill[c]++] = p;
-    boxLo[c] = glm::min(boxLo[c], p);
-    boxHi[c] = glm::max(boxHi[c], p);
-  }
-  std::vector<int> occupied;
-  for (int c = 0; c < numCells; ++c)
-  {
-    if (start[c + 1] > start[c])
+    const int begin = nodes[i].Begin;
+    const int end = nodes[i].End;
+    glm::dvec3 lo = pts[begin];
+    glm::dvec3 hi = lo;
+    for (int j = begin; j < end; ++j)
     {
-      occupied.push_back(c);
+      lo = glm::min(lo, pts[j]);
+      hi = glm::max(hi, pts[j]);
     }
+    nodes[i].Centre = 0.5 * (lo + hi);
+    nodes[i].Half = 0.5 * (hi - lo);
+    if (end - begin <= 16)
+    {
+      continue;
+    }
+    const glm::dvec3 extent = hi - lo;
+    const int axis =
+      extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
+    const int mid = begin + (end - begin) / 2;
+    std::nth_element(pts.begin() + begin, pts.begin() + mid, pts.begin() + end,
+      [axis](const glm::dvec3& u, const glm::dvec3& v) { return u[axis] < v[axis]; });
+    nodes[i].Child = static_cast<int>(nodes.size());
+    nodes.push_back({ glm::dvec3(0.0), glm::dvec3(0.0), begin, mid, -1 });
+    nodes.push_back({ glm::dvec3(0.0), glm::dvec3(0.0), mid, end, -1 });
   }
-  // A face in an oblique flat side scans that side's points: past a budget
-  // of point tests the faces left stay unmarked.
+  const double size =
+    std::max(2.0 * glm::length(nodes[0].Half), std::numeric_limits<double>::min());
+  // A bound on the work, for meshes whose sides defeat both: past it the
+  // faces left stay unmarked, which only means rays leaving there look
+  // further.
   double budget = 2.0e8;
+  std::vector<int> stack;
+  auto onHull = [&](const glm::dvec3& n, const glm::dvec3& a, double limit) {
+    stack.assign(1, 0);
+    while (!stack.empty())
+    {
+      const Node& node = nodes[stack.back()];
+      stack.pop_back();
+      if (glm::dot(n, node.Centre - a) + glm::dot(glm::abs(n), node.Half) <= limit)
+      {
+        continue; // all behind the plane
+      }
+      if (node.Child < 0)
+      {
+        budget -= node.End - node.Begin;
+        for (int j = node.Begin; j < node.End; ++j)
+        {
+          if (glm::dot(n, pts[j] - a) > limit)
+          {
+            return false;
+          }
+        }
+        continue;
+      }
+      // The child reaching further in front last on the stack: popped first.
+      const Node& c0 = nodes[node.Child];
+      const Node& c1 = nodes[node.Child + 1];
+      const bool firstFurther = glm::dot(n, c0.Centre - a) + glm::dot(glm::abs(n), c0.Half) >
+        glm::dot(n, c1.Centre - a) + glm::dot(glm::abs(n), c1.Half);
+      stack.push_back(firstFurther ? node.Child + 1 : node.Child);
+      stack.push_back(firstFurther ? node.Child : node.Child + 1);
+    }
+    return true;
+  };
+  // Verdicts by plane (unit normal and offset, relative to the size, in
+  // steps of 2^-33: far below the 1e-9 the test allows).
+  std::map<std::array<long long, 4>, bool> planes;
   for (size_t i = 0; i < numFaces && budget > 0.0; ++i)
   {
     const std::array<int, 3> f =
@@ -605,28 +634,15 @@ void vtkTetMesh::FindHullFaces()
     {
       continue;
     }
-    const double limit = 1e-9 * size * length; // on dot(n, p - a)
-    bool onHull = true;
-    for (size_t k = 0; k < occupied.size() && onHull; ++k)
-    {
-      const int c = occupied[k];
-      const glm::dvec3 centre = 0.5 * (boxLo[c] + boxHi[c]);
-      const glm::dvec3 half = 0.5 * (boxHi[c] - boxLo[c]);
-      if (glm::dot(n, centre - a) + glm::dot(glm::abs(n), half) <= limit)
-      {
-        continue;
-      }
-      budget -= start[c + 1] - start[c];
-      for (int j = start[c]; j < start[c + 1]; ++j)
-      {
-        if (glm::dot(n, sorted[j] - a) > limit)
-        {
-          onHull = false;
-          break;
-        }
-      }
-    }
-    if (onHull)
+    const glm::dvec3 unit = n / length;
+    const double scale = 8589934592.0; // 2^33
+    const std::array<long long, 4> key = { std::llround(unit.x * scale),
+      std::llround(unit.y * scale), std::llround(unit.z * scale),
+      std::llround(glm::dot(unit, a - nodes[0].Centre) / size * scale) };
+    auto found = planes.find(key);
+    const bool hull =
+      found != planes.end() ? found->second : (planes[key] = onHull(unit, a, 1e-9 * size));
+    if (hull)
     {
       this->HullFaces[i] = 1;
       ++this->NumberOfHullFaces;

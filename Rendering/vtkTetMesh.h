@@ -111,7 +111,10 @@ public:
    * vertex lies behind the face's plane (within 1e-9 of the mesh's size):
    * the face is on the convex hull.  0 for the others; 0 for all of them on
    * a mesh whose tets fold over each other (then interior vertices may lie
-   * outside), and for those left when classifying would cost too much.
+   * outside), and for those left when classifying would cost too much
+   * (2e8 point tests; flat sides count once per plane, but a float-stored
+   * oblique side is flat only to float rounding and is tested face by face,
+   * and rightly kept off the hull).
    */
   const std::vector<unsigned char>& GetHullFaces() const { return this->HullFaces; }
   /** The cell of GetPreparedGrid() each tet comes from. */

@@ -13,6 +13,7 @@
 #include <glm/glm.hpp>
 
 #include <array>
+#include <chrono>
 #include <cstdlib>
 #include <iostream>
 #include <map>
@@ -225,6 +226,69 @@ int TestTetMesh(int argc, char* argv[])
     CheckEqual<vtkIdType>(mesh->GetNumberOfBoundaryFaces(), 28, "L of cubes boundary");
     CheckEqual<vtkIdType>(mesh->GetNumberOfHullFaces(), 24, "L of cubes hull faces");
     CheckStructure(mesh, "L of cubes");
+  }
+
+  // A big L-shaped slab, turned so that no side is axis-aligned: 200 x 200
+  // x 1 cubes less a 100 x 100 quadrant, 6 tets each.  Its 121,600
+  // boundary triangles are all on the convex hull but the 400 of the two
+  // walls in the inner corner.  (Above about 97,000 boundary faces the
+  // search used to give up; the oblique flat sides are the costly case.)
+  // Double points: in float, such sides are flat only to 1e-7, and the
+  // search (tolerance 1e-9 of the size) rightly keeps them off the hull.
+  {
+    vtkNew<vtkPoints> pts;
+    pts->SetDataTypeToDouble();
+    std::map<std::array<int, 3>, vtkIdType> ids;
+    const double c = std::cos(0.7), sn = std::sin(0.7);
+    auto id = [&](std::array<int, 3> q) {
+      auto it = ids.find(q);
+      if (it != ids.end())
+      {
+        return it->second;
+      }
+      // About the x axis, then the z axis.
+      const double y1 = c * q[1] - sn * q[2], z1 = sn * q[1] + c * q[2];
+      const vtkIdType n = pts->InsertNextPoint(c * q[0] - sn * y1, sn * q[0] + c * y1, z1);
+      ids[q] = n;
+      return n;
+    };
+    vtkNew<vtkUnstructuredGrid> grid;
+    grid->SetPoints(pts);
+    const int axes[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 },
+      { 2, 1, 0 } };
+    for (int x = 0; x < 200; ++x)
+    {
+      for (int y = 0; y < 200; ++y)
+      {
+        if (x >= 100 && y >= 100)
+        {
+          continue;
+        }
+        for (const auto& order : axes)
+        {
+          std::array<int, 3> q = { x, y, 0 };
+          vtkIdType tet[4];
+          tet[0] = id(q);
+          for (int k = 0; k < 3; ++k)
+          {
+            ++q[order[k]];
+            tet[k + 1] = id(q);
+          }
+          grid->InsertNextCell(VTK_TETRA, 4, tet);
+        }
+      }
+    }
+    vtkNew<vtkTetMesh> mesh;
+    const auto start = std::chrono::steady_clock::now();
+    Check(mesh->Build(grid), "slab builds");
+    const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    std::cout << "L slab: " << mesh->GetNumberOfTets() << " tets, "
+              << mesh->GetNumberOfBoundaryFaces() << " boundary faces, " << mesh->GetNumberOfHullFaces() << " on the hull, built in "
+              << ms << " ms\n";
+    CheckEqual<vtkIdType>(mesh->GetNumberOfTets(), 180000, "slab tets");
+    CheckEqual<vtkIdType>(mesh->GetNumberOfBoundaryFaces(), 121600, "slab boundary");
+    CheckEqual<vtkIdType>(mesh->GetNumberOfHullFaces(), 121200, "slab hull faces");
   }
 
   // Two tets folded over their shared face (the second's far vertex on the
