@@ -6,8 +6,10 @@
 #include "TetVolumeTestUtilities.h"
 
 #include "vtkActor.h"
+#include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
+#include "vtkCommand.h"
 #include "vtkDataSet.h"
 #include "vtkFloatArray.h"
 #include "vtkGPUTetraRayCastMapper.h"
@@ -20,6 +22,7 @@
 #include "vtkRenderer.h"
 #include "vtkRenderWindow.h"
 #include "vtkSphereSource.h"
+#include "vtkTetBufferTexture.h"
 #include "vtkTetMesh.h"
 #include "vtkTetMeshBuffers.h"
 #include "vtkUnstructuredGrid.h"
@@ -103,6 +106,34 @@ int TestGPUTetraRayCastMapper(int argc, char* argv[])
       std::cerr << "FAILED: the entry face lists changed the picture or the passes\n";
       ++failures;
     }
+    // A list the GL cannot hold (its buffer limit lowered after the mesh
+    // went up): one warning per mapper, every face drawn, the same picture.
+    spx->SetEntryFaceLists(vtkGPUTetraRayCastMapper::ENTRY_FACE_LISTS_ON);
+    torus->SetEntryFaceLists(vtkGPUTetraRayCastMapper::ENTRY_FACE_LISTS_ON);
+    int warnings = 0;
+    vtkNew<vtkCallbackCommand> countWarnings;
+    countWarnings->SetClientData(&warnings);
+    countWarnings->SetCallback([](vtkObject*, unsigned long, void* count, void* text) {
+      const std::string message = text ? static_cast<const char*>(text) : "";
+      *static_cast<int*>(count) += message.find("list the boundary faces") != std::string::npos;
+    });
+    spx->AddObserver(vtkCommand::WarningEvent, countWarnings);
+    torus->AddObserver(vtkCommand::WarningEvent, countWarnings);
+    vtkTetBufferTexture::SetMaximumTexelsOverride(64);
+    window->Render();
+    window->Render();
+    vtkTetBufferTexture::SetMaximumTexelsOverride(0);
+    const double unlisted =
+      tetvolume_test::CompareImages(images[0], tetvolume_test::GrabWindow(window)).MaxError;
+    std::cout << "face lists beyond the GL's limit: " << warnings << " warning(s), " << unlisted
+              << "/255 from the listed picture\n";
+    if (warnings != 2 || unlisted != 0)
+    {
+      std::cerr << "FAILED: a face list the GL cannot hold\n";
+      ++failures;
+    }
+    spx->RemoveObserver(countWarnings);
+    torus->RemoveObserver(countWarnings);
     spx->SetEntryFaceLists(vtkGPUTetraRayCastMapper::ENTRY_FACE_LISTS_AUTOMATIC);
     torus->SetEntryFaceLists(vtkGPUTetraRayCastMapper::ENTRY_FACE_LISTS_AUTOMATIC);
   }
