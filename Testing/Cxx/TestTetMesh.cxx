@@ -15,6 +15,7 @@
 #include <array>
 #include <chrono>
 #include <cstdlib>
+#include <functional>
 #include <iostream>
 #include <map>
 #include <set>
@@ -41,6 +42,56 @@ void CheckEqual(T got, T expected, const std::string& what)
     ++failures;
   }
 }
+
+// Unit cubes on an integer lattice, each split into the 6 tets around its
+// main diagonal, so that neighbouring cubes conform.  Place maps a lattice
+// point into space (double points).
+struct KuhnCubes
+{
+  vtkNew<vtkPoints> Points;
+  vtkNew<vtkUnstructuredGrid> Grid;
+  std::map<std::array<int, 3>, vtkIdType> Ids;
+  std::function<glm::dvec3(const std::array<int, 3>&)> Place = [](const std::array<int, 3>& q) {
+    return glm::dvec3(q[0], q[1], q[2]);
+  };
+
+  KuhnCubes()
+  {
+    this->Points->SetDataTypeToDouble();
+    this->Grid->SetPoints(this->Points);
+  }
+
+  vtkIdType Id(const std::array<int, 3>& q)
+  {
+    auto it = this->Ids.find(q);
+    if (it != this->Ids.end())
+    {
+      return it->second;
+    }
+    const glm::dvec3 p = this->Place(q);
+    const vtkIdType n = this->Points->InsertNextPoint(p.x, p.y, p.z);
+    this->Ids[q] = n;
+    return n;
+  }
+
+  void AddCube(const std::array<int, 3>& corner)
+  {
+    const int axes[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 },
+      { 2, 1, 0 } };
+    for (const auto& order : axes)
+    {
+      std::array<int, 3> q = corner;
+      vtkIdType tet[4];
+      tet[0] = this->Id(q);
+      for (int k = 0; k < 3; ++k)
+      {
+        ++q[order[k]];
+        tet[k + 1] = this->Id(q);
+      }
+      this->Grid->InsertNextCell(VTK_TETRA, 4, tet);
+    }
+  }
+};
 
 // Every tet positively oriented, adjacency symmetric and geometric (the
 // neighbour across face f shares exactly that face's vertices), boundary
@@ -188,38 +239,13 @@ int TestTetMesh(int argc, char* argv[])
   // triangles; the two squares in the inner corner (x = 1 and y = 1 there)
   // are off the convex hull, the other 24 triangles on it.
   {
-    vtkNew<vtkPoints> pts;
-    std::map<std::array<int, 3>, vtkIdType> ids;
-    auto id = [&](std::array<int, 3> q) {
-      auto it = ids.find(q);
-      if (it != ids.end())
-      {
-        return it->second;
-      }
-      const vtkIdType n = pts->InsertNextPoint(q[0], q[1], q[2]);
-      ids[q] = n;
-      return n;
-    };
-    vtkNew<vtkUnstructuredGrid> grid;
-    grid->SetPoints(pts);
-    const int axes[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 },
-      { 2, 1, 0 } };
+    KuhnCubes cubes;
     for (const auto& cube : { std::array<int, 3>{ 0, 0, 0 }, std::array<int, 3>{ 1, 0, 0 },
            std::array<int, 3>{ 0, 1, 0 } })
     {
-      for (const auto& order : axes)
-      {
-        std::array<int, 3> q = cube;
-        vtkIdType tet[4];
-        tet[0] = id(q);
-        for (int k = 0; k < 3; ++k)
-        {
-          ++q[order[k]];
-          tet[k + 1] = id(q);
-        }
-        grid->InsertNextCell(VTK_TETRA, 4, tet);
-      }
+      cubes.AddCube(cube);
     }
+    vtkUnstructuredGrid* grid = cubes.Grid;
     vtkNew<vtkTetMesh> mesh;
     Check(mesh->Build(grid), "L of cubes builds");
     CheckEqual<vtkIdType>(mesh->GetNumberOfTets(), 18, "L of cubes tets");
@@ -236,48 +262,24 @@ int TestTetMesh(int argc, char* argv[])
   // Double points: in float, such sides are flat only to 1e-7, and the
   // search (tolerance 1e-9 of the size) rightly keeps them off the hull.
   {
-    vtkNew<vtkPoints> pts;
-    pts->SetDataTypeToDouble();
-    std::map<std::array<int, 3>, vtkIdType> ids;
+    KuhnCubes cubes;
     const double c = std::cos(0.7), sn = std::sin(0.7);
-    auto id = [&](std::array<int, 3> q) {
-      auto it = ids.find(q);
-      if (it != ids.end())
-      {
-        return it->second;
-      }
+    cubes.Place = [c, sn](const std::array<int, 3>& q) {
       // About the x axis, then the z axis.
       const double y1 = c * q[1] - sn * q[2], z1 = sn * q[1] + c * q[2];
-      const vtkIdType n = pts->InsertNextPoint(c * q[0] - sn * y1, sn * q[0] + c * y1, z1);
-      ids[q] = n;
-      return n;
+      return glm::dvec3(c * q[0] - sn * y1, sn * q[0] + c * y1, z1);
     };
-    vtkNew<vtkUnstructuredGrid> grid;
-    grid->SetPoints(pts);
-    const int axes[6][3] = { { 0, 1, 2 }, { 0, 2, 1 }, { 1, 0, 2 }, { 1, 2, 0 }, { 2, 0, 1 },
-      { 2, 1, 0 } };
     for (int x = 0; x < 200; ++x)
     {
       for (int y = 0; y < 200; ++y)
       {
-        if (x >= 100 && y >= 100)
+        if (x < 100 || y < 100)
         {
-          continue;
-        }
-        for (const auto& order : axes)
-        {
-          std::array<int, 3> q = { x, y, 0 };
-          vtkIdType tet[4];
-          tet[0] = id(q);
-          for (int k = 0; k < 3; ++k)
-          {
-            ++q[order[k]];
-            tet[k + 1] = id(q);
-          }
-          grid->InsertNextCell(VTK_TETRA, 4, tet);
+          cubes.AddCube({ x, y, 0 });
         }
       }
     }
+    vtkUnstructuredGrid* grid = cubes.Grid;
     vtkNew<vtkTetMesh> mesh;
     const auto start = std::chrono::steady_clock::now();
     Check(mesh->Build(grid), "slab builds");
