@@ -143,13 +143,19 @@ void main()
   float steps = state.z;
   float resume = 2.0;
   bool done = false;
-  int stuck = 0; // steps in a row that did not move along the ray
+  // Steps in a row that did not move along the ray; past 32 it stays, and
+  // the ray's side tests are relaxed from then on (tetRelaxed).
+  int stuck = 0;
   // The loop body is straight-line code that breaks once, at its end: on a
   // software rasterizer every instruction runs under the lane mask anyway,
-  // and updates written as selects cost less than masked branches.
-  for (int step = 0; step < tetMaxSteps; ++step)
+  // and updates written as selects cost less than masked branches.  What
+  // the loop carries is kept small (the step count comes from the loop's
+  // own counter, the relaxed flag from `stuck`): each carried value costs
+  // in every step.
+  int step = 0;
+  for (; step < tetMaxSteps; ++step)
   {
-    steps += 1.0;
+    tetRelaxed = stuck > 32 ? 1.0 : 0.0;
     int xorIds;
     ivec4 nb;
     tetTopology(tet, xorIds, nb);
@@ -207,8 +213,7 @@ void main()
     int next = rank == 0 ? nb.x : (rank == 1 ? nb.y : (rank == 2 ? nb.z : nb.w));
     bool leave = !finish && next < 0;
     bool move = !finish && !leave;
-    stuck = tOut > tIn ? 0 : stuck + 1;
-    tetRelaxed = stuck > 32 ? 1.0 : tetRelaxed;
+    stuck = stuck > 32 ? stuck : (tOut > tIn ? 0 : stuck + 1);
     // Left the mesh: the next peel takes the nearest entry face beyond this
     // exit, less a tolerance so that a face lying exactly on the exit face
     // (a seam of duplicated points) counts, but always beyond this walk's
@@ -236,5 +241,6 @@ void main()
   }
   // A ray still walking after tetMaxSteps (a malformed mesh) ends here.
   gl_FragData[0] = acc;
+  steps += float(min(step + 1, tetMaxSteps));
   gl_FragData[1] = vec4(resume, smax, steps, (done || resume > 1.5) ? 1.0 : 0.0);
 }
