@@ -259,7 +259,6 @@ bool vtkTetMeshBuffers::Update(vtkOpenGLRenderWindow* context, vtkTetMesh* mesh,
   }
   if (geometryChanged)
   {
-    this->LastScalarsTime = 0;
     if (!this->UploadGeometry(context, mesh, layout, cellScalars ? nullptr : &values))
     {
       this->LastMesh = nullptr;

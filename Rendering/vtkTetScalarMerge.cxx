@@ -33,9 +33,9 @@ bool vtkTetScalarMerge::Merge(vtkOpenGLRenderWindow* context, vtkTetBufferTextur
     this->Capture = vtkSmartPointer<vtkTransformFeedback>::New();
     this->Capture->AddVarying(vtkTransformFeedback::Color_RGBA_F, "tetMerged");
   }
-  this->Program = context->GetShaderCache()->ReadyShaderProgram(
+  vtkShaderProgram* program = context->GetShaderCache()->ReadyShaderProgram(
     vtkTetScalarMergeVS, vtkTetScalarMergeFS, "", this->Capture);
-  if (!this->Program)
+  if (!program)
   {
     this->LastError = "could not build the scalar merge shader";
     return false;
@@ -49,8 +49,8 @@ bool vtkTetScalarMerge::Merge(vtkOpenGLRenderWindow* context, vtkTetBufferTextur
   }
   points->Activate();
   scalars->Activate();
-  this->Program->SetUniformi("tetOldPoints", points->GetTextureUnit());
-  this->Program->SetUniformi("tetNewScalars", scalars->GetTextureUnit());
+  program->SetUniformi("tetOldPoints", points->GetTextureUnit());
+  program->SetUniformi("tetNewScalars", scalars->GetTextureUnit());
   this->VAO->Bind();
   glEnable(GL_RASTERIZER_DISCARD);
   glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, target->GetBufferHandle());
@@ -82,7 +82,6 @@ void vtkTetScalarMerge::ReleaseGraphicsResources(vtkWindow* window)
     this->VAO->ReleaseGraphicsResources();
   }
   this->VAO = nullptr;
-  this->Program = nullptr;
   this->Context = nullptr;
 }
 

@@ -22,7 +22,6 @@
 
 class vtkOpenGLRenderWindow;
 class vtkOpenGLVertexArrayObject;
-class vtkShaderProgram;
 class vtkTetBufferTexture;
 class vtkTransformFeedback;
 class vtkWindow;
@@ -51,7 +50,6 @@ protected:
   ~vtkTetScalarMerge() override;
 
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
-  vtkShaderProgram* Program = nullptr; // owned by the context's shader cache
   vtkSmartPointer<vtkTransformFeedback> Capture;
   vtkSmartPointer<vtkOpenGLVertexArrayObject> VAO;
   std::string LastError;

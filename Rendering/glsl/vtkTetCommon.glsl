@@ -14,14 +14,10 @@ vec3 tetPoint(int v)
   return texelFetch(tetPoints, v).xyz;
 }
 
-// The scalar of point i, or of tet i with TET_CELL_SCALARS.
-float tetScalar(int i)
+// The scalar of tet i (TET_CELL_SCALARS; a point's is its texel's w).
+float tetCellScalar(int i)
 {
-#ifdef TET_CELL_SCALARS
   return texelFetch(tetScalars, i).r;
-#else
-  return texelFetch(tetPoints, i).w;
-#endif
 }
 
 // The pixel's ray: O on the near plane (t = 0), O + D on the far plane
@@ -103,7 +99,7 @@ TetVertex tetVertex(int id, int tet)
   vec3 r = p.xyz - rayO;
   v.q = vec2(dot(r, rayE1), dot(r, rayE2));
 #ifdef TET_CELL_SCALARS
-  v.s = tetScalar(tet);
+  v.s = tetCellScalar(tet);
 #else
   v.s = p.w;
 #endif

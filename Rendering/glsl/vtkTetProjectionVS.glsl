@@ -42,7 +42,7 @@ void main()
   vec3 p2 = q2.xyz;
   vec3 p3 = q3.xyz;
 #ifdef TET_CELL_SCALARS
-  vec4 s = vec4(tetScalar(tet));
+  vec4 s = vec4(tetCellScalar(tet));
 #else
   vec4 s = vec4(q0.w, q1.w, q2.w, q3.w);
 #endif

@@ -131,7 +131,7 @@ void main()
   l = lsum > 0.0 ? l / lsum : vec3(1.0 / 3.0);
   float tIn = dot(l, vec3(a.t, b.t, c.t));
 #ifdef TET_CELL_SCALARS
-  float sIn = tetScalar(tet);
+  float sIn = tetCellScalar(tet);
 #else
   float sIn = dot(l, vec3(a.s, b.s, c.s));
 #endif
@@ -229,7 +229,7 @@ void main()
     wc = move ? wn.z : wc;
     tIn = move ? tOut : tIn;
 #ifdef TET_CELL_SCALARS
-    sIn = move ? tetScalar(tet) : sIn;
+    sIn = move ? tetCellScalar(tet) : sIn;
 #else
     sIn = move ? sOut : sIn;
 #endif
