@@ -22,11 +22,13 @@
  *   plane on.
  * - Opaque geometry: rays stop at its depth.
  * - Composite and maximum intensity blending; point and cell scalars.
- * - The mesh stays on the GPU (about 24 bytes per tet: XOR-compressed
- *   vertices and neighbours, see vtkTetMeshBuffers); moving the camera
- *   uploads nothing.
+ * - The mesh stays on the GPU (about 16 bytes per tet: XOR-compressed
+ *   vertices and bit-packed neighbours, see vtkTetMeshBuffers); moving the
+ *   camera uploads nothing.
  *
- * Needs OpenGL 3.2 with texture buffers (core since 3.1).
+ * Needs OpenGL 3.2 with texture buffers (core since 3.1); the 12-byte
+ * topology texel needs 3-channel buffer textures (GL 4.0 or
+ * ARB_texture_buffer_object_rgb32), else it takes 16 bytes.
  */
 
 #ifndef vtkGPUTetraRayCastMapper_h

@@ -26,6 +26,8 @@ GLenum InternalFormat(int format)
       return GL_RGBA32F;
     case vtkTetBufferTexture::R32I:
       return GL_R32I;
+    case vtkTetBufferTexture::RGB32I:
+      return GL_RGB32I;
     default:
       return GL_RGBA32I;
   }
@@ -47,7 +49,14 @@ vtkTetBufferTexture::~vtkTetBufferTexture()
 //------------------------------------------------------------------------------
 int vtkTetBufferTexture::GetTexelBytes(int format)
 {
-  return (format == R32F || format == R32I) ? 4 : 16;
+  return (format == R32F || format == R32I) ? 4 : (format == RGB32I ? 12 : 16);
+}
+
+//------------------------------------------------------------------------------
+bool vtkTetBufferTexture::SupportsRGB32I(vtkOpenGLRenderWindow* context)
+{
+  context->MakeCurrent();
+  return GLEW_VERSION_4_0 || GLEW_ARB_texture_buffer_object_rgb32;
 }
 
 //------------------------------------------------------------------------------

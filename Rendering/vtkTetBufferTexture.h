@@ -33,11 +33,15 @@ public:
     R32F,
     RGBA32F,
     R32I,
+    RGB32I, // needs SupportsRGB32I()
     RGBA32I
   };
 
   /** Bytes per texel of a format. */
   static int GetTexelBytes(int format);
+
+  /** Whether the GL takes 3-channel buffer textures (GL 4.0 or an extension). */
+  static bool SupportsRGB32I(vtkOpenGLRenderWindow* context);
 
   /**
    * Upload texels (each GetTexelBytes(format) bytes) into the buffer,

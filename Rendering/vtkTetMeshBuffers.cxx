@@ -11,12 +11,38 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 
 vtkStandardNewMacro(vtkTetMeshBuffers);
 
 namespace
 {
 bool GPUScalarMerge = true;
+int CompactLayouts = 2;
+
+// The fewest bits (at least 1) that hold `values` distinct values.
+int BitsFor(vtkIdType values)
+{
+  int bits = 1;
+  while (bits < 62 && (vtkIdType(1) << bits) < values)
+  {
+    ++bits;
+  }
+  return bits;
+}
+
+// Writes the low `count` bits of `value` at bit `first` of a little-endian
+// bit string of 32-bit words (which starts zeroed); tetBitField() reads them.
+void PutBits(uint32_t* words, int first, int count, uint32_t value)
+{
+  const int i = first / 32;
+  const int shift = first % 32;
+  words[i] |= value << shift;
+  if (shift + count > 32)
+  {
+    words[i + 1] |= value >> (32 - shift);
+  }
+}
 }
 
 //------------------------------------------------------------------------------
@@ -29,6 +55,18 @@ void vtkTetMeshBuffers::SetGPUScalarMerge(bool enabled)
 bool vtkTetMeshBuffers::GetGPUScalarMerge()
 {
   return GPUScalarMerge;
+}
+
+//------------------------------------------------------------------------------
+void vtkTetMeshBuffers::SetCompactLayouts(int level)
+{
+  CompactLayouts = std::min(std::max(level, 0), 2);
+}
+
+//------------------------------------------------------------------------------
+int vtkTetMeshBuffers::GetCompactLayouts()
+{
+  return CompactLayouts;
 }
 
 //------------------------------------------------------------------------------
@@ -93,6 +131,7 @@ bool vtkTetMeshBuffers::UploadGeometry(vtkOpenGLRenderWindow* context, vtkTetMes
 
   const auto& tets = mesh->GetTets();
   const size_t numTets = tets.size();
+  const bool rgb32 = vtkTetBufferTexture::SupportsRGB32I(context);
   if (layout & WALK)
   {
     const auto& nbrs = mesh->GetNeighbors();
@@ -105,14 +144,30 @@ bool vtkTetMeshBuffers::UploadGeometry(vtkOpenGLRenderWindow* context, vtkTetMes
     {
       hullSides[faces[i] / 4] |= static_cast<unsigned char>(hull[i] << (faces[i] % 4));
     }
-    // Below 2^24 points and tets, each of the four neighbour ids takes 24
-    // bits (2^24 - 1 and - 2 standing for -1 and -2) and the top bytes carry
-    // the XOR of the vertex ids: the whole topology of a tet is one 16-byte
-    // texel, one fetch per step.
-    const int limit = 1 << 24;
-    this->TopologyPacked = mesh->GetNumberOfPoints() < limit && numTets < size_t(limit - 2);
-    std::vector<int> xors(this->TopologyPacked ? 0 : numTets);
-    std::vector<std::array<int, 4>> sortedNeighbors(numTets);
+    // Each neighbour id takes NeighborBits bits (its top two values stand
+    // for -1 and -2) and the XOR of the vertex ids XorBits, packed into one
+    // texel of 3 or 4 words: the whole topology of a tet is one fetch per
+    // step.  Meshes too large for 4 words get the XOR and the neighbours
+    // in separate buffers (20 bytes per tet, two fetches).
+    const vtkIdType numPoints = mesh->GetNumberOfPoints();
+    this->NeighborBits = BitsFor(static_cast<vtkIdType>(numTets) + 2);
+    this->XorBits = BitsFor(numPoints);
+    const int bits = 4 * this->NeighborBits + this->XorBits;
+    const bool packable = this->NeighborBits <= 30 && this->XorBits <= 31;
+    this->TopologyWords = 0;
+    if (packable && bits <= 96 && CompactLayouts >= 2 && rgb32)
+    {
+      this->TopologyWords = 3;
+    }
+    else if (packable && bits <= 128 && CompactLayouts >= 1)
+    {
+      this->TopologyWords = 4;
+    }
+    const int words = this->TopologyWords;
+    const int nb = this->NeighborBits;
+    std::vector<uint32_t> packed(static_cast<size_t>(words) * numTets, 0u);
+    std::vector<int> xors(words ? 0 : numTets);
+    std::vector<std::array<int, 4>> wide(words ? 0 : numTets);
     for (size_t t = 0; t < numTets; ++t)
     {
       const auto& v = tets[t];
@@ -121,20 +176,31 @@ bool vtkTetMeshBuffers::UploadGeometry(vtkOpenGLRenderWindow* context, vtkTetMes
       // which the shader finds by ranking the four ids it knows.
       std::array<int, 4> order = { 0, 1, 2, 3 };
       std::sort(order.begin(), order.end(), [&v](int i, int j) { return v[i] < v[j]; });
+      uint32_t* w = words ? packed.data() + static_cast<size_t>(words) * t : nullptr;
       for (int k = 0; k < 4; ++k)
       {
         const int n = nbrs[t][order[k]] >= 0 ? nbrs[t][order[k]]
                                               : ((hullSides[t] >> order[k]) & 1 ? -2 : -1);
-        sortedNeighbors[t][k] = this->TopologyPacked
-          ? ((n < 0 ? limit + n : n) | (((x >> (8 * k)) & 0xFF) << 24))
-          : n;
+        if (w)
+        {
+          const uint32_t code = n >= 0 ? static_cast<uint32_t>(n) : (1u << nb) + n;
+          PutBits(w, k * nb, nb, code);
+        }
+        else
+        {
+          wide[t][k] = n;
+        }
       }
-      if (!this->TopologyPacked)
+      if (w)
+      {
+        PutBits(w, 4 * nb, this->XorBits, static_cast<uint32_t>(x));
+      }
+      else
       {
         xors[t] = x;
       }
     }
-    if (this->TopologyPacked)
+    if (words)
     {
       this->TetXor->ReleaseGraphicsResources(context);
     }
@@ -142,15 +208,40 @@ bool vtkTetMeshBuffers::UploadGeometry(vtkOpenGLRenderWindow* context, vtkTetMes
     {
       return fail("tets", this->TetXor);
     }
-    if (!this->Neighbors->Upload(
-          context, sortedNeighbors.data(), numTets, vtkTetBufferTexture::RGBA32I))
+    const bool uploaded = words
+      ? this->Neighbors->Upload(context, packed.data(), numTets,
+          words == 3 ? vtkTetBufferTexture::RGB32I : vtkTetBufferTexture::RGBA32I)
+      : this->Neighbors->Upload(context, wide.data(), numTets, vtkTetBufferTexture::RGBA32I);
+    if (!uploaded)
     {
       return fail("tet neighbours", this->Neighbors);
     }
   }
   if (layout & VERTICES)
   {
-    if (!this->Vertices->Upload(context, tets.data(), numTets, vtkTetBufferTexture::RGBA32I))
+    // Four ids of VertexBits bits in three words where they fit.
+    const int vb = BitsFor(mesh->GetNumberOfPoints());
+    this->VertexBits = (4 * vb <= 96 && CompactLayouts >= 2 && rgb32) ? vb : 0;
+    bool uploaded;
+    if (this->VertexBits)
+    {
+      std::vector<uint32_t> packed(3 * numTets, 0u);
+      for (size_t t = 0; t < numTets; ++t)
+      {
+        for (int k = 0; k < 4; ++k)
+        {
+          PutBits(packed.data() + 3 * t, k * vb, vb, static_cast<uint32_t>(tets[t][k]));
+        }
+      }
+      uploaded =
+        this->Vertices->Upload(context, packed.data(), numTets, vtkTetBufferTexture::RGB32I);
+    }
+    else
+    {
+      uploaded =
+        this->Vertices->Upload(context, tets.data(), numTets, vtkTetBufferTexture::RGBA32I);
+    }
+    if (!uploaded)
     {
       return fail("tets", this->Vertices);
     }
@@ -286,9 +377,15 @@ bool vtkTetMeshBuffers::Update(vtkOpenGLRenderWindow* context, vtkTetMesh* mesh,
 std::string vtkTetMeshBuffers::GetShaderDefines() const
 {
   std::string defines;
-  if (this->TopologyPacked && (this->LastLayout & WALK))
+  if (this->TopologyWords && (this->LastLayout & WALK))
   {
-    defines += "#define TET_PACKED_TOPOLOGY\n";
+    defines += "#define TET_TOPOLOGY_WORDS " + std::to_string(this->TopologyWords) +
+      "\n#define TET_NEIGHBOR_BITS " + std::to_string(this->NeighborBits) +
+      "\n#define TET_XOR_BITS " + std::to_string(this->XorBits) + "\n";
+  }
+  if (this->VertexBits && (this->LastLayout & VERTICES))
+  {
+    defines += "#define TET_VERTEX_BITS " + std::to_string(this->VertexBits) + "\n";
   }
   if (this->CellScalars)
   {

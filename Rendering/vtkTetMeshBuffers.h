@@ -13,12 +13,16 @@
  *  - WALK layout (ray casting): per tet the XOR of its four vertex ids and
  *    the neighbour across the face opposite each vertex, in ascending
  *    vertex-id order.  A ray that entered through a known face knows three
- *    vertices, so XOR gives the fourth.  Below 2^24 points and tets all of it
- *    packs into one RGBA32I texel (tetNeighbors: 24-bit neighbour ids, the
- *    XOR in the top bytes; 16 bytes per tet, "TET_PACKED_TOPOLOGY"), else
+ *    vertices, so XOR gives the fourth.  The neighbour ids take the fewest
+ *    bits that hold the tet count plus two (for -1 and -2), the XOR the
+ *    fewest that hold a point id, and all five pack into one texel of
+ *    tetNeighbors: 12 bytes per tet (RGB32I) where they fit in 96 bits (LOX
+ *    post: 4 x 19 + 17), else 16 (RGBA32I) where they fit in 128 (the
+ *    shaders get TET_TOPOLOGY_WORDS, TET_NEIGHBOR_BITS, TET_XOR_BITS), else
  *    tetXor (R32I) plus tetNeighbors (RGBA32I), 20 bytes;
- *  - VERTICES layout (cell projection): tetVertices (RGBA32I), the
- *    positively oriented vertex ids of each tet;
+ *  - VERTICES layout (cell projection): tetVertices, the positively oriented
+ *    vertex ids of each tet: four ids of TET_VERTEX_BITS bits in 12 bytes
+ *    (RGB32I) where they fit, else plain ids (RGBA32I);
  *  - BOUNDARY layout: tetBoundary (RGBA32I) per boundary face, (tet, a, b, c)
  *    with a b c counter-clockwise seen from outside.
  * Geometry and topology are uploaded when the mesh changes, the scalars
@@ -104,6 +108,17 @@ public:
   static bool GetGPUScalarMerge();
   ///@}
 
+  ///@{
+  /**
+   * Which packed layouts meshes get, for tests that each gives the same
+   * picture: 2 (the default) the 12-byte ones where they fit, 1 at most the
+   * 16-byte packed topology, 0 none (20-byte topology, plain vertex ids).
+   * Takes effect at the next geometry upload.
+   */
+  static void SetCompactLayouts(int level);
+  static int GetCompactLayouts();
+  ///@}
+
   /** How often each part was uploaded, for tests of what gets re-uploaded. */
   int GetGeometryUploads() const { return this->GeometryUploads; }
   int GetScalarUploads() const { return this->ScalarUploads; }
@@ -133,7 +148,10 @@ protected:
   int LastLayout = 0;
   vtkMTimeType LastScalarsTime = 0;
   bool CellScalars = false;
-  bool TopologyPacked = false;
+  int TopologyWords = 0; // 3 or 4 packed words per tet; 0: tetXor and plain neighbours
+  int NeighborBits = 0;
+  int XorBits = 0;
+  int VertexBits = 0; // packed tetVertices; 0: plain ids
   vtkIdType NumberOfBoundaryFaces = 0;
   double Center[3] = { 0, 0, 0 };
   double Scale = 1.0;

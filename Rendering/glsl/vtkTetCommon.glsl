@@ -14,6 +14,19 @@ vec3 tetPoint(int v)
   return texelFetch(tetPoints, v).xyz;
 }
 
+// Bits [first, first + count) of a little-endian bit string in w (count
+// < 32), as vtkTetMeshBuffers packs them.  With constant arguments the
+// compiler folds it to a shift or two and a mask.  The second word is
+// shifted in two steps so a shift of 32 never occurs.
+uint tetBitField(uvec4 w, int first, int count)
+{
+  int i = first / 32;
+  uint shift = uint(first - 32 * i);
+  uint lo = w[i] >> shift;
+  uint hi = (w[min(i + 1, 3)] << (31u - shift)) << 1u;
+  return (lo | hi) & ((1u << uint(count)) - 1u);
+}
+
 // The scalar of tet i (TET_CELL_SCALARS; a point's is its texel's w).
 float tetCellScalar(int i)
 {

@@ -15,7 +15,8 @@
 //TET::Common
 //TET::PreIntegration
 uniform isamplerBuffer tetOrder;    // tet ids, back to front
-uniform isamplerBuffer tetVertices; // positively oriented vertex ids per tet
+uniform isamplerBuffer tetVertices; // positively oriented vertex ids per tet (packed:
+                                    // TET_VERTEX_BITS each)
 uniform mat4 tetMVP;                // normalized mesh frame -> clip
 uniform vec4 tetEye;                // eye (w = 1) or direction to the viewer (w = 0)
 flat out vec3 tetP0;
@@ -31,7 +32,14 @@ void main()
   int slot = gl_VertexID / 4;
   int corner = gl_VertexID - 4 * slot;
   int tet = texelFetch(tetOrder, slot).r;
+#ifdef TET_VERTEX_BITS
+  uvec4 w = uvec4(texelFetch(tetVertices, tet));
+  const int vb = TET_VERTEX_BITS;
+  ivec4 v = ivec4(tetBitField(w, 0, vb), tetBitField(w, vb, vb), tetBitField(w, 2 * vb, vb),
+    tetBitField(w, 3 * vb, vb));
+#else
   ivec4 v = texelFetch(tetVertices, tet);
+#endif
   // A point and its scalar are one texel.
   vec4 q0 = texelFetch(tetPoints, v.x);
   vec4 q1 = texelFetch(tetPoints, v.y);

@@ -13,7 +13,7 @@
 //TET::PreIntegration
 uniform isamplerBuffer tetNeighbors; // neighbour opposite each vertex, ascending ids;
                                      // -1 boundary, -2 boundary on the convex hull
-#ifndef TET_PACKED_TOPOLOGY
+#ifndef TET_TOPOLOGY_WORDS
 uniform isamplerBuffer tetXor;       // XOR of the four vertex ids per tet
 #endif
 uniform isamplerBuffer tetBoundary;
@@ -34,13 +34,16 @@ in vec2 texCoord; // unused, but the quad's VAO binds it
 // A tet's topology: the XOR of its vertex ids and its neighbours (-1: none).
 void tetTopology(int tet, out int xorIds, out ivec4 neighbors)
 {
-#ifdef TET_PACKED_TOPOLOGY
-  ivec4 t = texelFetch(tetNeighbors, tet);
-  ivec4 bytes = (t >> 24) & 0xFF;
-  xorIds = bytes.x | (bytes.y << 8) | (bytes.z << 16);
-  ivec4 n = t & 0xFFFFFF;
-  // 2^24 - 1 and 2^24 - 2 stand for -1 and -2 (vtkTetMeshBuffers).
-  neighbors = n - ivec4(greaterThanEqual(n, ivec4(0xFFFFFE))) * 0x1000000;
+#ifdef TET_TOPOLOGY_WORDS
+  // Four neighbour ids of TET_NEIGHBOR_BITS bits, then the XOR; the top two
+  // values of a neighbour id stand for -1 and -2 (vtkTetMeshBuffers).
+  uvec4 w = uvec4(texelFetch(tetNeighbors, tet));
+  const int nb = TET_NEIGHBOR_BITS;
+  uvec4 n = uvec4(tetBitField(w, 0, nb), tetBitField(w, nb, nb), tetBitField(w, 2 * nb, nb),
+    tetBitField(w, 3 * nb, nb));
+  xorIds = int(tetBitField(w, 4 * nb, TET_XOR_BITS));
+  neighbors =
+    ivec4(n) - ivec4(greaterThanEqual(n, uvec4((1u << uint(nb)) - 2u))) * (1 << nb);
 #else
   xorIds = texelFetch(tetXor, tet).r;
   neighbors = texelFetch(tetNeighbors, tet);

@@ -74,6 +74,10 @@ int TestGPUCellProjectionMapper(int argc, char* argv[])
   {
     ++failures;
   }
+  // Packed vertex ids (12 bytes a tet, else 16) change the bytes, never the
+  // picture.
+  const int extraBytesPerTet[2] = { 4, 4 };
+  failures += tetvolume_test::CheckCompactLayouts(g, extraBytesPerTet);
 
   // Moving the camera uploads the order alone; new scalars the scalars alone.
   convex.Renderer->GetActiveCamera()->Azimuth(20);

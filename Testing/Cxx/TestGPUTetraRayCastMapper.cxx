@@ -15,6 +15,7 @@
 #include "vtkGPUTetraRayCastMapper.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkOpenGLRenderWindow.h"
 #include "vtkPointData.h"
 #include "vtkPointDataToCellData.h"
 #include "vtkPolyDataMapper.h"
@@ -67,16 +68,23 @@ int TestGPUTetraRayCastMapper(int argc, char* argv[])
   const double bytesPerTet = convex.Mapper->GetGPUBytesPerTet();
   std::cout << "LOX post: " << bytesPerTet << " GPU bytes per tet, " << convex.Mapper->GetLastPasses()
             << " passes, " << convex.Mapper->GetLastTetsVisited() << " tets visited\n";
-  // The issue asks at most 32; the packed layout gives 20.3 here: keep it.
-  if (!(bytesPerTet > 0.0 && bytesPerTet <= 24.0))
+  // The issue asks at most 32; the packed layouts give 16.3 here (20.3
+  // without 3-channel buffer textures): keep it.
+  const double bound =
+    vtkTetBufferTexture::SupportsRGB32I(vtkOpenGLRenderWindow::SafeDownCast(window)) ? 16.5 : 20.5;
+  if (!(bytesPerTet > 0.0 && bytesPerTet <= bound))
   {
-    std::cerr << "FAILED: " << bytesPerTet << " GPU bytes per tet (at most 24)\n";
+    std::cerr << "FAILED: " << bytesPerTet << " GPU bytes per tet (at most " << bound << ")\n";
     ++failures;
   }
   if (!tetvolume_test::MatchesBaseline(window, argc, argv, 40.0, 64.0))
   {
     ++failures;
   }
+  // The packed topology (12 or 16 bytes, or 20 unpacked) changes the bytes,
+  // never the picture.
+  const int extraBytesPerTet[2] = { 4, 8 };
+  failures += tetvolume_test::CheckCompactLayouts(g, extraBytesPerTet);
 
   // The entry passes' face lists change how much is drawn, never the image
   // (non-convex SPX and the torus need several peels).

@@ -16,6 +16,10 @@
 #include "vtkNew.h"
 #include "vtkPNGReader.h"
 #include "vtkXMLUnstructuredGridReader.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkTetBufferTexture.h"
+#include "vtkTetMesh.h"
+#include "vtkTetMeshBuffers.h"
 #include "vtkTetVolumeMapper.h"
 #include "vtkSphereSource.h"
 #include "vtkProperty.h"
@@ -585,6 +589,47 @@ Gallery RenderGallery(
   g.Mappers[6]->SetScalarModeToUseCellData();
   g.Window->Render();
   return g;
+}
+
+//------------------------------------------------------------------------------
+int CheckCompactLayouts(Gallery& g, const int extraBytesPerTet[2])
+{
+  int failures = 0;
+  const vtkSmartPointer<vtkImageData> compact = GrabWindow(g.Window);
+  const vtkIdType tets = g.Mappers[0]->GetMesh()->GetNumberOfTets();
+  const vtkIdType compactBytes = g.Mappers[0]->GetGPUMemoryBytes();
+  // Without 3-channel buffer textures the 12-byte layouts are 16-byte ones.
+  const int saved =
+    vtkTetBufferTexture::SupportsRGB32I(vtkOpenGLRenderWindow::SafeDownCast(g.Window)) ? 0 : 4;
+  const int old = vtkTetMeshBuffers::GetCompactLayouts();
+  for (int level = 1; level >= 0; --level)
+  {
+    vtkTetMeshBuffers::SetCompactLayouts(level);
+    for (vtkTetVolumeMapper* mapper : g.Mappers)
+    {
+      mapper->ReleaseGraphicsResources(g.Window); // uploaded again, in this layout
+    }
+    g.Window->Render();
+    const double error = CompareImages(compact, GrabWindow(g.Window)).MaxError;
+    const vtkIdType extra = g.Mappers[0]->GetGPUMemoryBytes() - compactBytes;
+    std::cout << "packed layouts level " << level << ": " << error
+              << "/255 from the compact picture, LOX post " << extra << " bytes more ("
+              << double(extra) / tets << " per tet)\n";
+    const int expected = extraBytesPerTet[1 - level] - saved;
+    if (error != 0 || extra != expected * tets)
+    {
+      std::cerr << "FAILED: layout level " << level << " changed the picture or the bytes ("
+                << expected << " per tet more expected)\n";
+      ++failures;
+    }
+  }
+  vtkTetMeshBuffers::SetCompactLayouts(old);
+  for (vtkTetVolumeMapper* mapper : g.Mappers)
+  {
+    mapper->ReleaseGraphicsResources(g.Window);
+  }
+  g.Window->Render();
+  return failures;
 }
 
 //------------------------------------------------------------------------------

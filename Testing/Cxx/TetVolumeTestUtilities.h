@@ -119,6 +119,15 @@ Gallery RenderGallery(
   const std::string& dataDir, const std::function<vtkSmartPointer<vtkTetVolumeMapper>()>& make);
 
 /**
+ * The gallery drawn again in each of vtkTetMeshBuffers' less compact layouts
+ * (SetCompactLayouts 1, then 0), every mapper's buffers uploaded anew: the
+ * same picture to the bit, and LOX post's mapper (viewport 0) holding
+ * extraBytesPerTet[0], then [1], bytes per tet more.  Back to the compact
+ * layouts on return.  Returns the number of failures.
+ */
+int CheckCompactLayouts(Gallery& g, const int extraBytesPerTet[2]);
+
+/**
  * The bad-input cases both mappers handle alike (TetVolumeBadInputCases.cxx):
  * each renders the correct picture or reports exactly one clear error, with
  * a fresh mapper from `make` per case.  Returns the number of failures.
