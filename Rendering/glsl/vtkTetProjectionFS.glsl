@@ -15,6 +15,7 @@ flat in vec3 tetG3;
 flat in vec4 tetS;  // the scalars at the four vertices
 flat in int tetInterval; // the TF interval of the smallest
 flat in int tetEdgeOn;   // bit f: the tet's triangle f is a face seen edge-on
+flat in vec4 tetGradientLengths; // |gradient| of each barycentric coordinate
 //VTK::Output::Dec
 
 void main()
@@ -39,11 +40,19 @@ void main()
   b.x = -(b.y + b.z + b.w);
   // Entry: the last plane the ray comes inside of; exit: the first it
   // leaves (Weiler's eq. 3.6 over all four planes, which also covers the
-  // back faces drawn for the tet holding the eye).
+  // back faces drawn for the tet holding the eye).  A ray lying in a face's
+  // plane to rounding (a pixel row along a layer of faces seen edge-on)
+  // gets no bound from it: its ratio is noise, and the rasterizer has
+  // already given the pixel to the tets on one side.
   float lo = -3.0e38;
   float hi = 3.0e38;
+  float parallel = 1.0e-5 * length(rayD);
   for (int i = 0; i < 4; ++i)
   {
+    if (abs(a[i]) <= 1.0e-5 && abs(b[i]) <= parallel * tetGradientLengths[i])
+    {
+      continue;
+    }
     if (b[i] > 0.0)
     {
       lo = max(lo, -a[i] / b[i]);

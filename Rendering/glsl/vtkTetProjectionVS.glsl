@@ -26,6 +26,7 @@ flat out vec3 tetG3;
 flat out vec4 tetS;
 flat out int tetInterval;
 flat out int tetEdgeOn; // bit f: triangle f of the tet (gl_PrimitiveID % 4) seen edge-on
+flat out vec4 tetGradientLengths; // |gradient| of each barycentric coordinate
 
 void main()
 {
@@ -71,8 +72,8 @@ void main()
   inward.x = tetEye.w - inward.y - inward.z - inward.w;
   // Rounding tolerance: the eye within a relative 1e-5 of a face's plane is
   // on it (inside it, and the face seen edge-on).
-  vec4 tolerance = 1.0e-5 * length(toEye) *
-    vec4(length(g1 + g2 + g3), length(g1), length(g2), length(g3));
+  vec4 gradientLengths = vec4(length(g1 + g2 + g3), length(g1), length(g2), length(g3));
+  vec4 tolerance = 1.0e-5 * length(toEye) * gradientLengths;
   bool eyeInside = all(greaterThanEqual(inward, -tolerance));
   bvec4 edgeOn = lessThanEqual(abs(inward), tolerance);
 
@@ -85,6 +86,7 @@ void main()
     tetS = vec4(0.0);
     tetInterval = 0;
     tetEdgeOn = 0;
+    tetGradientLengths = vec4(0.0);
     return;
   }
   tetP0 = p0;
@@ -92,6 +94,7 @@ void main()
   tetG2 = g2;
   tetG3 = g3;
   tetS = s;
+  tetGradientLengths = gradientLengths;
 #ifdef TET_MAXIMUM_INTENSITY
   tetInterval = 0;
 #else

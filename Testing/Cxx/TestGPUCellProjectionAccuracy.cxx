@@ -8,7 +8,8 @@
 // scalars, the GPU ray cast opacity convention), and opaque geometry against
 // vtkGPUTetraRayCastMapper (the reference has none).  Harder cameras: a
 // parallel projection whose near plane cuts the mesh, a rotated and
-// non-uniformly scaled volume, and the eye exactly on a mesh vertex.  Also checks what a
+// non-uniformly scaled volume, the eye exactly on a mesh vertex, and a pixel
+// row whose rays lie in a plane of faces.  Also checks what a
 // frame uploads: the order alone, 4 bytes per tet, and nothing when the
 // camera did not move.
 #include "TetVolumeTestUtilities.h"
@@ -301,6 +302,26 @@ int TestGPUCellProjectionAccuracy(int argc, char* argv[])
       tetvolume_test::RenderReferenceWithCamera(data, property, size, camera, nullptr);
     const std::string what = std::string(name) + " eye on a vertex";
     failures += Report(what.c_str(), gpu, ref, 45.0, 32.0, tmp, writeAll);
+  }
+  {
+    // post.vtk seen along one of its layers of faces (z = 0.28167): at 65
+    // pixels the middle row's rays lie in that plane to rounding, and their
+    // faces' bounds were noise (a random camera sweep found the row lost,
+    // 186/255 off).
+    vtkSmartPointer<vtkDataSet> data = tetvolume_test::LoadDataset(dir, "post");
+    vtkSmartPointer<vtkVolumeProperty> property = tetvolume_test::MakeProperty(data);
+    vtkNew<vtkCamera> camera;
+    camera->SetPosition(-0.5539126396179199, 9.63737198873979, 0.2816700041294098);
+    camera->SetFocalPoint(-0.5539126396179199, 0.0, 0.2816700041294098);
+    camera->SetViewUp(0.0, 0.0, 1.0);
+    camera->SetViewAngle(23.390356750169595);
+    camera->SetClippingRange(7.795562782110463, 16.938338006755625);
+    vtkNew<vtkGPUCellProjectionMapper> mapper;
+    vtkSmartPointer<vtkImageData> gpu =
+      tetvolume_test::RenderWithCamera(mapper, data, property, 65, camera, nullptr);
+    vtkSmartPointer<vtkImageData> ref =
+      tetvolume_test::RenderReferenceWithCamera(data, property, 65, camera, nullptr);
+    failures += Report("post rays along a layer of faces", gpu, ref, 45.0, 32.0, tmp, writeAll);
   }
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }
