@@ -30,6 +30,7 @@
 #include "vtkTetRayCastWalkFS.h"
 
 #include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
@@ -268,6 +269,35 @@ void vtkGPUTetraRayCastMapper::ReleaseGraphicsResources(vtkWindow* window)
 }
 
 //------------------------------------------------------------------------------
+void vtkGPUTetraRayCastMapper::NudgeEye(vtkTetVolumeMapper::Frames& frames)
+{
+  // An eye on the mesh's boundary to rounding sees the faces there edge-on,
+  // and in float neither the entry pass nor the eye tet's test can tell
+  // which side of them a ray leaves it on: parts of the picture went black
+  // (a random camera sweep).  Such an eye is moved off the boundary, to its
+  // own side, by 5e-6 of the mesh's size (up to 16 times that at a sharp
+  // corner): the camera shifts by that much, well under a pixel for
+  // anything not right at the eye.
+  const double* b = this->Mesh->GetBounds();
+  const double size = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+    (b[5] - b[4]) * (b[5] - b[4]));
+  const double eye[3] = { frames.EyeData.x, frames.EyeData.y, frames.EyeData.z };
+  double moved[3];
+  if (!this->Mesh->NudgeOffBoundary(eye, 5e-6 * size, moved))
+  {
+    return;
+  }
+  // The shift in the normalized frame, applied to everything the passes use.
+  const glm::dvec3 shift =
+    (glm::dvec3(moved[0], moved[1], moved[2]) - frames.EyeData) / this->Buffers->GetScale();
+  frames.MVP = frames.MVP * glm::translate(glm::dmat4(1.0), -shift);
+  frames.InverseMVP = glm::translate(glm::dmat4(1.0), shift) * frames.InverseMVP;
+  frames.Eye += glm::dvec4(shift * frames.Eye.w, 0.0);
+  frames.Eye /= glm::length(frames.Eye);
+  frames.EyeData = glm::dvec3(moved[0], moved[1], moved[2]);
+}
+
+//------------------------------------------------------------------------------
 void vtkGPUTetraRayCastMapper::RenderVolume(
   vtkRenderer* ren, vtkVolume* vol, vtkOpenGLRenderWindow* context)
 {
@@ -297,7 +327,11 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
   gl.OpaqueDepth = gl.Depth->GetTexture();
 
   vtkCamera* camera = ren->GetActiveCamera();
-  const vtkTetVolumeMapper::Frames frames = this->ComputeFrames(ren, vol, width, height);
+  vtkTetVolumeMapper::Frames frames = this->ComputeFrames(ren, vol, width, height);
+  if (frames.Eye.w > 0.0)
+  {
+    this->NudgeEye(frames);
+  }
   const glm::dmat4& mvp = frames.MVP;
   const glm::dmat4& invMVP = frames.InverseMVP;
   const glm::mat3 lengthMatrix(frames.LengthMatrix);
@@ -313,7 +347,11 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
   {
     const double* range = camera->GetClippingRange();
     depthOrigin = -range[0] / (range[1] - range[0]); // the eye's t
-    resumeStart = depthOrigin;
+    // Entries from the eye on, less the peels' tolerance: a ray from an eye
+    // within rounding of a boundary face enters it at the eye's t, give or
+    // take rounding, and must not lose it (nothing behind the eye passes
+    // the entry test unless the eye is on that face to rounding).
+    resumeStart = depthOrigin - 2e-5;
     const double eyeData[3] = { frames.EyeData.x, frames.EyeData.y, frames.EyeData.z };
     eyeTet = frames.Eye.w > 0.0
       ? static_cast<int>(this->Mesh->FindTet(eyeData, this->EyeTetHint))

@@ -107,6 +107,8 @@ protected:
 
   void RenderVolume(vtkRenderer* ren, vtkVolume* vol, vtkOpenGLRenderWindow* context) override;
   int GetBufferLayout() const override;
+  // Moves an eye on the mesh's boundary (to rounding) just inside it.
+  void NudgeEye(vtkTetVolumeMapper::Frames& frames);
 
   double OpacityThreshold = 0.99;
   int MaximumPeels = 256;

@@ -675,6 +675,101 @@ bool vtkTetMesh::TetContains(vtkIdType t, const double p[3], double tolerance) c
 }
 
 //------------------------------------------------------------------------------
+bool vtkTetMesh::NudgeOffBoundary(const double p[3], double margin, double moved[3]) const
+{
+  const glm::dvec3 q(p[0], p[1], p[2]);
+  moved[0] = p[0];
+  moved[1] = p[1];
+  moved[2] = p[2];
+  for (int i = 0; i < 3; ++i)
+  {
+    if (!(q[i] >= this->Bounds[2 * i] - margin && q[i] <= this->Bounds[2 * i + 1] + margin))
+    {
+      return false;
+    }
+  }
+  auto point = [this](int id) {
+    return glm::dvec3(this->Points[3 * id], this->Points[3 * id + 1], this->Points[3 * id + 2]);
+  };
+  // The boundary faces within margin of p (point-triangle distance), by
+  // their planes: inward unit normal and signed distance of p (+ inside).
+  std::vector<std::pair<glm::dvec3, double>> near;
+  glm::dvec3 sum(0.0);
+  for (const int code : this->BoundaryFaces)
+  {
+    const std::array<int, 3> f = this->GetFaceVertices(code / 4, code % 4);
+    const glm::dvec3 a = point(f[0]), b = point(f[1]), c = point(f[2]);
+    if (glm::any(glm::lessThan(q, glm::min(a, glm::min(b, c)) - margin)) ||
+      glm::any(glm::greaterThan(q, glm::max(a, glm::max(b, c)) + margin)))
+    {
+      continue;
+    }
+    const glm::dvec3 outward = glm::cross(b - a, c - a); // counter-clockwise from outside
+    const double length = glm::length(outward);
+    if (!(length > 0.0))
+    {
+      continue;
+    }
+    const glm::dvec3 n = -outward / length;
+    const double plane = glm::dot(q - a, n);
+    double d = std::abs(plane);
+    const glm::dvec3 e[3] = { b - a, c - b, a - c };
+    const glm::dvec3 o[3] = { a, b, c };
+    bool inside = true;
+    for (int k = 0; k < 3; ++k)
+    {
+      inside = inside && glm::dot(glm::cross(e[k], q - o[k]), outward) >= 0.0;
+    }
+    if (!inside)
+    {
+      d = std::numeric_limits<double>::max();
+      for (int k = 0; k < 3; ++k)
+      {
+        const double u = glm::clamp(glm::dot(q - o[k], e[k]) / glm::dot(e[k], e[k]), 0.0, 1.0);
+        d = std::min(d, glm::length(q - (o[k] + u * e[k])));
+      }
+    }
+    if (d <= margin)
+    {
+      near.emplace_back(n, plane);
+      sum += n;
+    }
+  }
+  if (near.empty())
+  {
+    return false;
+  }
+  // Along the mean of those faces' normals, to the side p is on (inside
+  // where FindTet() finds it: a ray from just outside that grazes the
+  // boundary must not pass through mesh it never met), until p is margin
+  // from each of their planes it moves away from (at most 16 margin).
+  const bool inside = this->FindTet(p) >= 0;
+  const double sumLength = glm::length(sum);
+  const glm::dvec3 u =
+    (inside ? 1.0 : -1.0) * (sumLength > 1e-6 ? sum / sumLength : near.front().first);
+  double step = 0.0;
+  for (const auto& face : near)
+  {
+    const double rate = glm::dot(u, face.first);
+    const double distance = inside ? face.second : -face.second;
+    if (std::abs(rate) > 1e-3)
+    {
+      step = std::max(step, (margin - distance) / std::abs(rate));
+    }
+  }
+  const glm::dvec3 m = q + glm::clamp(step, 0.0, 16.0 * margin) * u;
+  const double candidate[3] = { m.x, m.y, m.z };
+  if ((this->FindTet(candidate) >= 0) != inside)
+  {
+    return false; // through a sliver of mesh or of space: leave p
+  }
+  moved[0] = m.x;
+  moved[1] = m.y;
+  moved[2] = m.z;
+  return true;
+}
+
+//------------------------------------------------------------------------------
 vtkIdType vtkTetMesh::FindTet(const double p[3], vtkIdType hint) const
 {
   const vtkIdType n = this->GetNumberOfTets();

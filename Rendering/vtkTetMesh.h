@@ -156,6 +156,19 @@ public:
    */
   vtkIdType FindTet(const double p[3], vtkIdType hint = -1) const;
 
+  /**
+   * For a point within `margin` of the mesh's boundary (on either side):
+   * `moved`, at most 16 margin from p on the same side of the boundary
+   * (inside where FindTet() finds p), at least margin from the planes of
+   * the boundary faces near p (it moves along the mean of their normals),
+   * and true; false (moved = p) for any other point, or where no such
+   * point is found.  A camera whose eye lies on the boundary to rounding
+   * sees the faces there edge-on and cannot tell in float which side of
+   * them a ray leaves it on; the ray caster starts such an eye's rays from
+   * `moved` instead.
+   */
+  bool NudgeOffBoundary(const double p[3], double margin, double moved[3]) const;
+
 protected:
   vtkTetMesh();
   ~vtkTetMesh() override;

@@ -19,6 +19,7 @@
 #include <iostream>
 #include <map>
 #include <set>
+#include <vector>
 
 namespace
 {
@@ -252,6 +253,45 @@ int TestTetMesh(int argc, char* argv[])
     CheckEqual<vtkIdType>(mesh->GetNumberOfBoundaryFaces(), 28, "L of cubes boundary");
     CheckEqual<vtkIdType>(mesh->GetNumberOfHullFaces(), 24, "L of cubes hull faces");
     CheckStructure(mesh, "L of cubes");
+
+    // Points within a margin of the boundary move off it, to their own side.
+    const double margin = 1e-3;
+    struct Case
+    {
+      const char* Name;
+      glm::dvec3 P;
+      bool Moves;
+      bool Inside;
+      // The nearby boundary planes (x = c for axis k < 3, as k, c, side):
+      // the moved point must lie at least margin beyond each on `side`.
+      std::vector<std::array<double, 3>> Planes;
+    };
+    const Case cases[] = {
+      { "on the top face", { 0.5, 0.5, 1.0 }, true, true, { { 2, 1, -1 } } },
+      { "just above the top face", { 0.5, 0.5, 1.0 + 1e-6 }, true, false, { { 2, 1, 1 } } },
+      { "on a convex corner", { 0.0, 0.0, 0.0 }, true, true,
+        { { 0, 0, 1 }, { 1, 0, 1 }, { 2, 0, 1 } } },
+      { "on the inner corner's edge", { 1.0, 1.0, 0.5 }, true, true,
+        { { 0, 1, -1 }, { 1, 1, -1 } } },
+      { "inside, far from the boundary", { 0.5, 0.5, 0.5 }, false, true, {} },
+      { "far outside", { 5.0, 5.0, 5.0 }, false, false, {} },
+    };
+    for (const Case& c : cases)
+    {
+      const double p[3] = { c.P.x, c.P.y, c.P.z };
+      double moved[3];
+      const bool did = mesh->NudgeOffBoundary(p, margin, moved);
+      const glm::dvec3 m(moved[0], moved[1], moved[2]);
+      bool ok = did == c.Moves && (mesh->FindTet(moved) >= 0) == c.Inside &&
+        glm::length(m - c.P) <= 16.0 * margin;
+      for (const auto& plane : c.Planes)
+      {
+        ok = ok && plane[2] * (m[static_cast<int>(plane[0])] - plane[1]) >= margin * (1 - 1e-9);
+      }
+      std::cout << "nudge " << c.Name << ": " << (did ? "moved by " : "not moved ")
+                << glm::length(m - c.P) << "\n";
+      Check(ok, (std::string("nudge off the boundary: ") + c.Name).c_str());
+    }
   }
 
   // A big L-shaped slab, turned so that no side is axis-aligned: 200 x 200
