@@ -30,7 +30,6 @@
 #include "vtkTetRayCastWalkFS.h"
 
 #include <glm/glm.hpp>
-#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
@@ -269,35 +268,6 @@ void vtkGPUTetraRayCastMapper::ReleaseGraphicsResources(vtkWindow* window)
 }
 
 //------------------------------------------------------------------------------
-void vtkGPUTetraRayCastMapper::NudgeEye(vtkTetVolumeMapper::Frames& frames)
-{
-  // An eye on the mesh's boundary to rounding sees the faces there edge-on,
-  // and in float neither the entry pass nor the eye tet's test can tell
-  // which side of them a ray leaves it on: parts of the picture went black
-  // (a random camera sweep).  Such an eye is moved off the boundary, to its
-  // own side, by 5e-6 of the mesh's size (up to 16 times that at a sharp
-  // corner): the camera shifts by that much, well under a pixel for
-  // anything not right at the eye.
-  const double* b = this->Mesh->GetBounds();
-  const double size = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-    (b[5] - b[4]) * (b[5] - b[4]));
-  const double eye[3] = { frames.EyeData.x, frames.EyeData.y, frames.EyeData.z };
-  double moved[3];
-  if (!this->Mesh->NudgeOffBoundary(eye, 5e-6 * size, moved))
-  {
-    return;
-  }
-  // The shift in the normalized frame, applied to everything the passes use.
-  const glm::dvec3 shift =
-    (glm::dvec3(moved[0], moved[1], moved[2]) - frames.EyeData) / this->Buffers->GetScale();
-  frames.MVP = frames.MVP * glm::translate(glm::dmat4(1.0), -shift);
-  frames.InverseMVP = glm::translate(glm::dmat4(1.0), shift) * frames.InverseMVP;
-  frames.Eye += glm::dvec4(shift * frames.Eye.w, 0.0);
-  frames.Eye /= glm::length(frames.Eye);
-  frames.EyeData = glm::dvec3(moved[0], moved[1], moved[2]);
-}
-
-//------------------------------------------------------------------------------
 void vtkGPUTetraRayCastMapper::RenderVolume(
   vtkRenderer* ren, vtkVolume* vol, vtkOpenGLRenderWindow* context)
 {
@@ -327,11 +297,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
   gl.OpaqueDepth = gl.Depth->GetTexture();
 
   vtkCamera* camera = ren->GetActiveCamera();
-  vtkTetVolumeMapper::Frames frames = this->ComputeFrames(ren, vol, width, height);
-  if (frames.Eye.w > 0.0)
-  {
-    this->NudgeEye(frames);
-  }
+  const vtkTetVolumeMapper::Frames frames = this->ComputeFrames(ren, vol, width, height);
   const glm::dmat4& mvp = frames.MVP;
   const glm::dmat4& invMVP = frames.InverseMVP;
   const glm::mat3 lengthMatrix(frames.LengthMatrix);
@@ -343,6 +309,10 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
   double resumeStart = -3.0e38;
   int eyeTet = -1;
   glm::ivec4 eyeVertices(0);
+  bool startWalk = false;
+  glm::vec3 startPoint(0.0f);
+  int startTet = -1;
+  glm::ivec4 startVertices(0);
   if (!parallel)
   {
     const double* range = camera->GetClippingRange();
@@ -353,6 +323,31 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     // the entry test unless the eye is on that face to rounding).
     resumeStart = depthOrigin - 2e-5;
     const double eyeData[3] = { frames.EyeData.x, frames.EyeData.y, frames.EyeData.z };
+    // An eye on the mesh's boundary to rounding sees the faces there
+    // edge-on, and in float neither the entry pass nor the eye tet's test
+    // can tell which side of them a ray leaves it on: parts of the picture
+    // went black (a random camera sweep).  Such an eye's rays instead walk
+    // from a point inside the mesh, 5e-6 of its size off the boundary (up to
+    // 16 times that at a sharp corner), to their near-plane points, and
+    // start from there: the rays themselves stay exact.
+    const double* b = this->Mesh->GetBounds();
+    const double size = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) +
+      (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+    double moved[3];
+    startTet = frames.Eye.w > 0.0
+      ? static_cast<int>(this->Mesh->NudgeOffBoundary(eyeData, 5e-6 * size, moved))
+      : -1;
+    if (startTet >= 0)
+    {
+      startWalk = true;
+      const double* center = this->Buffers->GetCenter();
+      for (int k = 0; k < 3; ++k)
+      {
+        startPoint[k] = static_cast<float>((moved[k] - center[k]) / this->Buffers->GetScale());
+      }
+      const auto& v = this->Mesh->GetTets()[startTet];
+      startVertices = glm::ivec4(v[0], v[1], v[2], v[3]);
+    }
     eyeTet = frames.Eye.w > 0.0
       ? static_cast<int>(this->Mesh->FindTet(eyeData, this->EyeTetHint))
       : -1;
@@ -468,6 +463,13 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     const int ev23[2] = { eyeVertices.z, eyeVertices.w };
     walk->SetUniform2i("tetEyeVertices01", ev01);
     walk->SetUniform2i("tetEyeVertices23", ev23);
+    walk->SetUniformi("tetStartWalk", startWalk ? 1 : 0);
+    walk->SetUniform3f("tetStartPoint", glm::value_ptr(startPoint));
+    walk->SetUniformi("tetStartTet", startTet);
+    const int sv01[2] = { startVertices.x, startVertices.y };
+    const int sv23[2] = { startVertices.z, startVertices.w };
+    walk->SetUniform2i("tetStartVertices01", sv01);
+    walk->SetUniform2i("tetStartVertices23", sv23);
     walk->SetUniformi("tetMaxSteps", maxSteps);
     walk->SetUniformf("tetOpacityThreshold", static_cast<float>(this->OpacityThreshold));
     walk->SetUniformf("tetPeelTolerance", 2e-5f);
@@ -483,7 +485,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     ++this->LastPasses;
   };
 
-  if (eyeTet >= 0)
+  if (eyeTet >= 0 || startWalk)
   {
     runWalk(true);
   }

@@ -19,7 +19,10 @@
  * - Perspective and parallel projection are exact; a camera inside the mesh
  *   starts its rays in the tet holding the eye (perspective) or at entry
  *   faces behind the near plane (parallel), and integrates from the near
- *   plane on.
+ *   plane on.  An eye on the mesh's boundary to rounding, where float
+ *   cannot tell which side of the faces there a ray leaves it on, starts
+ *   each ray by a walk from a point just inside the mesh to the ray's
+ *   near-plane point (vtkTetMesh::NudgeOffBoundary).
  * - Opaque geometry: rays stop at its depth.
  * - Composite and maximum intensity blending; point and cell scalars.
  * - The mesh stays on the GPU (about 16 bytes per tet: XOR-compressed
@@ -107,8 +110,6 @@ protected:
 
   void RenderVolume(vtkRenderer* ren, vtkVolume* vol, vtkOpenGLRenderWindow* context) override;
   int GetBufferLayout() const override;
-  // Moves an eye on the mesh's boundary (to rounding) just inside it.
-  void NudgeEye(vtkTetVolumeMapper::Frames& frames);
 
   double OpacityThreshold = 0.99;
   int MaximumPeels = 256;

@@ -675,7 +675,8 @@ bool vtkTetMesh::TetContains(vtkIdType t, const double p[3], double tolerance) c
 }
 
 //------------------------------------------------------------------------------
-bool vtkTetMesh::NudgeOffBoundary(const double p[3], double margin, double moved[3]) const
+vtkIdType vtkTetMesh::NudgeOffBoundary(
+  const double p[3], double margin, double moved[3]) const
 {
   const glm::dvec3 q(p[0], p[1], p[2]);
   moved[0] = p[0];
@@ -685,7 +686,7 @@ bool vtkTetMesh::NudgeOffBoundary(const double p[3], double margin, double moved
   {
     if (!(q[i] >= this->Bounds[2 * i] - margin && q[i] <= this->Bounds[2 * i + 1] + margin))
     {
-      return false;
+      return -1;
     }
   }
   auto point = [this](int id) {
@@ -737,36 +738,31 @@ bool vtkTetMesh::NudgeOffBoundary(const double p[3], double margin, double moved
   }
   if (near.empty())
   {
-    return false;
+    return -1;
   }
-  // Along the mean of those faces' normals, to the side p is on (inside
-  // where FindTet() finds it: a ray from just outside that grazes the
-  // boundary must not pass through mesh it never met), until p is margin
-  // from each of their planes it moves away from (at most 16 margin).
-  const bool inside = this->FindTet(p) >= 0;
+  // Inward, along the mean of those faces' normals, until p is margin from
+  // each of their planes it moves away from (at most 16 margin).
   const double sumLength = glm::length(sum);
-  const glm::dvec3 u =
-    (inside ? 1.0 : -1.0) * (sumLength > 1e-6 ? sum / sumLength : near.front().first);
+  const glm::dvec3 u = sumLength > 1e-6 ? sum / sumLength : near.front().first;
   double step = 0.0;
   for (const auto& face : near)
   {
     const double rate = glm::dot(u, face.first);
-    const double distance = inside ? face.second : -face.second;
-    if (std::abs(rate) > 1e-3)
+    if (rate > 1e-3)
     {
-      step = std::max(step, (margin - distance) / std::abs(rate));
+      step = std::max(step, (margin - face.second) / rate);
     }
   }
   const glm::dvec3 m = q + glm::clamp(step, 0.0, 16.0 * margin) * u;
   const double candidate[3] = { m.x, m.y, m.z };
-  if ((this->FindTet(candidate) >= 0) != inside)
+  const vtkIdType t = this->FindTet(candidate);
+  if (t >= 0)
   {
-    return false; // through a sliver of mesh or of space: leave p
+    moved[0] = m.x;
+    moved[1] = m.y;
+    moved[2] = m.z;
   }
-  moved[0] = m.x;
-  moved[1] = m.y;
-  moved[2] = m.z;
-  return true;
+  return t; // -1: through a sliver of mesh thinner than that
 }
 
 //------------------------------------------------------------------------------

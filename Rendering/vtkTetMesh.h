@@ -157,17 +157,16 @@ public:
   vtkIdType FindTet(const double p[3], vtkIdType hint = -1) const;
 
   /**
-   * For a point within `margin` of the mesh's boundary (on either side):
-   * `moved`, at most 16 margin from p on the same side of the boundary
-   * (inside where FindTet() finds p), at least margin from the planes of
-   * the boundary faces near p (it moves along the mean of their normals),
-   * and true; false (moved = p) for any other point, or where no such
-   * point is found.  A camera whose eye lies on the boundary to rounding
-   * sees the faces there edge-on and cannot tell in float which side of
-   * them a ray leaves it on; the ray caster starts such an eye's rays from
-   * `moved` instead.
+   * For a point within `margin` of the mesh's boundary (on either side): a
+   * point `moved` inside the mesh, at most 16 margin from p, at least
+   * margin from the planes of the boundary faces near p (it moves along
+   * the mean of their inward normals), and the tet holding it; -1 (moved =
+   * p) for any other point, or where no such point is found.  An eye on the
+   * boundary to rounding sees the faces there edge-on and cannot tell in
+   * float which side of them a ray leaves it on; the ray caster walks each
+   * of its rays from `moved` to the ray's near-plane point instead.
    */
-  bool NudgeOffBoundary(const double p[3], double margin, double moved[3]) const;
+  vtkIdType NudgeOffBoundary(const double p[3], double margin, double moved[3]) const;
 
 protected:
   vtkTetMesh();

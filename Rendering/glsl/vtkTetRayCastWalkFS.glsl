@@ -23,6 +23,11 @@ uniform sampler2D tetState;          // (t resume, max scalar, steps, done)
 uniform int tetEyeTet;
 uniform ivec2 tetEyeVertices01;      // the eye tet's vertices, positively oriented
 uniform ivec2 tetEyeVertices23;
+uniform int tetStartWalk;            // 1: the eye is on the boundary to rounding, and each
+uniform vec3 tetStartPoint;          // ray first walks from this point inside tetStartTet
+uniform int tetStartTet;             // to its own near-plane point (tetLocate)
+uniform ivec2 tetStartVertices01;    // its vertices, positively oriented
+uniform ivec2 tetStartVertices23;
 uniform int tetMaxSteps;
 uniform float tetOpacityThreshold;
 uniform mat3 tetLengthMatrix;        // normalized mesh frame -> world, linear part / scale
@@ -49,6 +54,95 @@ void tetTopology(int tet, out int xorIds, out ivec4 neighbors)
   neighbors = texelFetch(tetNeighbors, tet);
 #endif
 }
+
+#ifdef TET_START_IN_EYE_TET
+// Of the tet with positively oriented vertices `ids`, the face the current
+// ray's line enters through (outward faces the line enters have all sides
+// negative; the best one where rounding leaves none), as (a, b, c) with
+// positive sides.
+void tetEnterTet(ivec4 ids, int tet, out TetVertex a, out TetVertex b, out TetVertex c)
+{
+  TetVertex v[4] = TetVertex[4](
+    tetVertex(ids.x, tet), tetVertex(ids.y, tet), tetVertex(ids.z, tet), tetVertex(ids.w, tet));
+  ivec3 faces[4] = ivec3[4](ivec3(1, 2, 3), ivec3(0, 3, 2), ivec3(0, 1, 3), ivec3(0, 2, 1));
+  float best = -3.0e38;
+  ivec3 chosen = faces[0];
+  for (int f = 0; f < 4; ++f)
+  {
+    ivec3 i = faces[f];
+    float score =
+      min(-tetSide(v[i.x], v[i.y]), min(-tetSide(v[i.y], v[i.z]), -tetSide(v[i.z], v[i.x])));
+    if (score > best)
+    {
+      best = score;
+      chosen = i;
+    }
+  }
+  a = v[chosen.x]; // reversed: positive sides
+  b = v[chosen.z];
+  c = v[chosen.y];
+}
+
+// From tet (vertices ids) along the current ray, the tet that holds its
+// point at t = 1, with its vertices positively oriented in ids; -1 where the
+// ray leaves the mesh before, at t = leaveT.  No integral: this only finds
+// where a ray from an eye on the boundary starts (tetStartWalk).
+int tetLocate(int tet, inout ivec4 ids, out float leaveT)
+{
+  leaveT = 0.0;
+  TetVertex a;
+  TetVertex b;
+  TetVertex c;
+  tetEnterTet(ids, tet, a, b, c);
+  float wa = tetSide(b, c);
+  float wb = tetSide(c, a);
+  float wc = tetSide(a, b);
+  for (int step = 0; step < tetMaxSteps; ++step)
+  {
+    int xorIds;
+    ivec4 nb;
+    tetTopology(tet, xorIds, nb);
+    TetVertex d = tetVertex(xorIds ^ a.id ^ b.id ^ c.id, tet);
+    float qa = tetSide(d, a);
+    float qb = tetSide(d, b);
+    float qc = tetSide(d, c);
+    float sAB = min(qa, -qb);
+    float sBC = min(qb, -qc);
+    float sCA = min(qc, -qa);
+    bool exitAB = sAB >= sBC && sAB >= sCA;
+    bool exitBC = !exitAB && sBC >= sCA;
+    bool exitCA = !exitAB && !exitBC;
+    vec3 wn = exitAB ? vec3(-qb, qa, wc) : (exitBC ? vec3(wa, -qc, qb) : vec3(qc, wb, -qa));
+    vec3 lx = max(wn, 0.0);
+    float lxs = lx.x + lx.y + lx.z;
+    lx = lxs > 0.0 ? lx * (1.0 / lxs) : vec3(1.0 / 3.0);
+    vec3 exitT = vec3(exitBC ? d.t : a.t, exitCA ? d.t : b.t, exitAB ? d.t : c.t);
+    leaveT = dot(lx, exitT);
+    if (leaveT >= 1.0)
+    {
+      vec3 pa = tetPoint(a.id);
+      float det = dot(tetPoint(b.id) - pa, cross(tetPoint(c.id) - pa, tetPoint(d.id) - pa));
+      ids = det > 0.0 ? ivec4(a.id, b.id, c.id, d.id) : ivec4(a.id, c.id, b.id, d.id);
+      return tet;
+    }
+    int dropped = exitAB ? c.id : (exitBC ? a.id : b.id);
+    int rank = int(a.id < dropped) + int(b.id < dropped) + int(c.id < dropped) + int(d.id < dropped);
+    int next = rank == 0 ? nb.x : (rank == 1 ? nb.y : (rank == 2 ? nb.z : nb.w));
+    if (next < 0)
+    {
+      return -1;
+    }
+    tet = next;
+    a = exitBC ? d : a;
+    b = exitCA ? d : b;
+    c = exitAB ? d : c;
+    wa = wn.x;
+    wb = wn.y;
+    wc = wn.z;
+  }
+  return -1;
+}
+#endif
 
 void main()
 {
@@ -83,29 +177,37 @@ void main()
   TetVertex b;
   TetVertex c;
 #ifdef TET_START_IN_EYE_TET
-  // Among the eye tet's faces, the one the ray's line enters through
-  // (outward faces the line enters have all sides negative).
+  // Among the eye tet's faces, the one the ray's line enters through.  An
+  // eye on the boundary to rounding is no safe start: the ray first walks
+  // from a point well inside the mesh to its near-plane point, and starts
+  // from the tet holding that.  Where that walk leaves the mesh (through a
+  // seam of duplicated points, say), the ray starts in the eye tet as any,
+  // or, with the eye outside the mesh, at the next entry pass, from where
+  // the walk left.
   tet = tetEyeTet;
-  TetVertex v[4] = TetVertex[4](tetVertex(tetEyeVertices01.x, tet),
-    tetVertex(tetEyeVertices01.y, tet), tetVertex(tetEyeVertices23.x, tet),
-    tetVertex(tetEyeVertices23.y, tet));
-  ivec3 faces[4] = ivec3[4](ivec3(1, 2, 3), ivec3(0, 3, 2), ivec3(0, 1, 3), ivec3(0, 2, 1));
-  float best = -3.0e38;
-  ivec3 chosen = faces[0];
-  for (int f = 0; f < 4; ++f)
+  ivec4 ids = ivec4(tetEyeVertices01, tetEyeVertices23);
+  if (tetStartWalk != 0)
   {
-    ivec3 i = faces[f];
-    float score =
-      min(-tetSide(v[i.x], v[i.y]), min(-tetSide(v[i.y], v[i.z]), -tetSide(v[i.z], v[i.x])));
-    if (score > best)
+    tetSetRay(tetStartPoint, origin - tetStartPoint);
+    ivec4 located = ivec4(tetStartVertices01, tetStartVertices23);
+    float leaveT;
+    int found = tetLocate(tetStartTet, located, leaveT);
+    tetSetRay(origin, direction);
+    if (found >= 0)
     {
-      best = score;
-      chosen = i;
+      tet = found;
+      ids = located;
+    }
+    else if (tet < 0)
+    {
+      vec3 left = mix(tetStartPoint, origin, leaveT);
+      float resumeT = dot(left - origin, direction) / dot(direction, direction);
+      gl_FragData[0] = acc;
+      gl_FragData[1] = vec4(resumeT - tetPeelTolerance, state.y, state.z, 0.0);
+      return;
     }
   }
-  a = v[chosen.x]; // reversed: positive sides
-  b = v[chosen.z];
-  c = v[chosen.y];
+  tetEnterTet(ids, tet, a, b, c);
   float tEntryFace = -3.0e38;
 #else
   ivec4 f = texelFetch(tetBoundary, int(entry.x + 0.5) - 1);

@@ -9,7 +9,7 @@
 // SPX's at 400x400, where the entry pass's grown triangle of a needle-thin
 // boundary face did not cover the pixel its ray enters (7/255 dark).  And
 // transformed volumes, mirrored too (shared with the cell projection's test),
-// and the eye on the mesh's boundary (a face, a vertex, an edge).
+// and the eye on the mesh's boundary (on a face or a vertex, or just off).
 #include "TetVolumeTestUtilities.h"
 
 #include "vtkCamera.h"
@@ -17,6 +17,7 @@
 #include "vtkGPUTetraRayCastMapper.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkPointDataToCellData.h"
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
@@ -106,11 +107,12 @@ int TestGPUTetraRayCastAccuracy(int argc, char* argv[])
   // The eye on the mesh's boundary to rounding (cameras from a random
   // sweep, which found up to 90% of these pictures black): 1e-9 of the
   // mesh's size outside a boundary face of tetraMesh.vtk, on a boundary
-  // vertex of post.vtk, on a boundary edge of LOX post.
+  // vertex of post.vtk, 2e-8 below LOX post's bottom face (cell scalars).
   struct BoundaryEye
   {
     const char* Name;
     const char* Data;
+    bool CellScalars;
     int Size;
     double Position[3];
     double Focal[3];
@@ -119,25 +121,34 @@ int TestGPUTetraRayCastAccuracy(int argc, char* argv[])
     double Clip[2];
   };
   const BoundaryEye eyes[] = {
-    { "tetra eye just outside a boundary face", "tetra", 64,
+    { "tetra eye just outside a boundary face", "tetra", false, 64,
       { -0.513230046273788, -7.215903456195788, 2.9636472714018205 },
       { 2.82630964571885, 1.3700487181686856, -1.4092883103108294 },
       { 0.35054978243605817, -0.5297134795891657, -0.7723460879525258 }, 76.73148811637955,
       { 0.04097565339061168, 40.97565339061168 } },
-    { "post eye on a boundary vertex", "post", 64,
+    { "post eye on a boundary vertex", "post", false, 64,
       { 0.2679133713245392, -0.4221639335155487, 1.1255464553833008 },
       { 0.518272020072926, -0.1716877123696598, 0.42276386510953723 },
       { -0.0013281779200195417, -0.9418108843858936, -0.3361405866533731 }, 31.034368661921047,
       { 0.005058586467617407, 5.058586467617407 } },
-    { "lox eye on a boundary edge", "lox", 65, { 1.4522020816802979, 0.0, 4.12346076965332 },
-      { -11.25338150538471, -11.644067644516115, -8.466105596062174 },
-      { 0.12508418527603224, 0.6622597508059541, -0.7387597505659513 }, 55.164806291838005,
-      { 0.002134275865193433, 35.90487912711205 } },
+    { "lox eye just below its bottom face, cell scalars", "lox", true, 64,
+      { -0.08008212472001712, -0.49435781439145404, -2.134275865193433e-08 },
+      { 1.9162497137429129, -2.023265060087553, 21.194113517550885 },
+      { -0.9842376441860076, -0.15701381157159017, 0.08138134149139539 }, 45.38936480013832,
+      { 0.002134275865193433, 12.73603255161187 } },
   };
   for (const BoundaryEye& eye : eyes)
   {
     vtkSmartPointer<vtkDataSet> mesh = tetvolume_test::LoadDataset(dir, eye.Data);
     vtkSmartPointer<vtkVolumeProperty> tf = tetvolume_test::MakeProperty(mesh);
+    if (eye.CellScalars)
+    {
+      vtkNew<vtkPointDataToCellData> toCells;
+      toCells->SetInputData(mesh);
+      toCells->PassPointDataOff();
+      toCells->Update();
+      mesh = toCells->GetOutput();
+    }
     vtkNew<vtkCamera> camera;
     camera->SetPosition(eye.Position);
     camera->SetFocalPoint(eye.Focal);

@@ -254,7 +254,7 @@ int TestTetMesh(int argc, char* argv[])
     CheckEqual<vtkIdType>(mesh->GetNumberOfHullFaces(), 24, "L of cubes hull faces");
     CheckStructure(mesh, "L of cubes");
 
-    // Points within a margin of the boundary move off it, to their own side.
+    // Points within a margin of the boundary move off it, inward.
     const double margin = 1e-3;
     struct Case
     {
@@ -268,7 +268,7 @@ int TestTetMesh(int argc, char* argv[])
     };
     const Case cases[] = {
       { "on the top face", { 0.5, 0.5, 1.0 }, true, true, { { 2, 1, -1 } } },
-      { "just above the top face", { 0.5, 0.5, 1.0 + 1e-6 }, true, false, { { 2, 1, 1 } } },
+      { "just above the top face", { 0.5, 0.5, 1.0 + 1e-6 }, true, true, { { 2, 1, -1 } } },
       { "on a convex corner", { 0.0, 0.0, 0.0 }, true, true,
         { { 0, 0, 1 }, { 1, 0, 1 }, { 2, 0, 1 } } },
       { "on the inner corner's edge", { 1.0, 1.0, 0.5 }, true, true,
@@ -280,9 +280,11 @@ int TestTetMesh(int argc, char* argv[])
     {
       const double p[3] = { c.P.x, c.P.y, c.P.z };
       double moved[3];
-      const bool did = mesh->NudgeOffBoundary(p, margin, moved);
+      const vtkIdType tet = mesh->NudgeOffBoundary(p, margin, moved);
+      const bool did = tet >= 0;
       const glm::dvec3 m(moved[0], moved[1], moved[2]);
       bool ok = did == c.Moves && (mesh->FindTet(moved) >= 0) == c.Inside &&
+        (!did || mesh->FindTet(moved) == tet) &&
         glm::length(m - c.P) <= 16.0 * margin;
       for (const auto& plane : c.Planes)
       {
