@@ -55,6 +55,68 @@ void tetTopology(int tet, out int xorIds, out ivec4 neighbors)
 #endif
 }
 
+// One step of a walk: where a ray that entered tet through (a, b, c), with
+// sides wa, wb, wc, leaves it, d being its fourth vertex: through (a, b, d),
+// (b, c, d) or (c, a, d), the one the ray is inside of; if rounding leaves
+// none, the nearest to it.  The exit face is the entry face with one vertex
+// replaced by d, in the same cyclic order: (a, b, d), (d, b, c) or
+// (a, d, c); wn: its sides opposite its vertices in that order; lx: the
+// exit point's barycentrics on it.
+struct TetStep
+{
+  TetVertex d;
+  bool exitAB;
+  bool exitBC;
+  bool exitCA;
+  vec3 wn;
+  vec3 lx;
+  float tOut; // the exit's ray parameter
+  int next;   // the neighbour across the exit face (-1: boundary, -2: on the hull)
+};
+
+TetStep tetStep(int tet, TetVertex a, TetVertex b, TetVertex c, float wa, float wb, float wc)
+{
+  TetStep e;
+  int xorIds;
+  ivec4 nb;
+  tetTopology(tet, xorIds, nb);
+  e.d = tetVertex(xorIds ^ a.id ^ b.id ^ c.id, tet);
+  float qa = tetSide(e.d, a);
+  float qb = tetSide(e.d, b);
+  float qc = tetSide(e.d, c);
+  float sAB = min(qa, -qb);
+  float sBC = min(qb, -qc);
+  float sCA = min(qc, -qa);
+  e.exitAB = sAB >= sBC && sAB >= sCA;
+  e.exitBC = !e.exitAB && sBC >= sCA;
+  e.exitCA = !e.exitAB && !e.exitBC;
+  e.wn = e.exitAB ? vec3(-qb, qa, wc) : (e.exitBC ? vec3(wa, -qc, qb) : vec3(qc, wb, -qa));
+  vec3 lx = max(e.wn, 0.0);
+  float lxs = lx.x + lx.y + lx.z;
+  e.lx = lxs > 0.0 ? lx * (1.0 / lxs) : vec3(1.0 / 3.0); // one division, not three
+  e.tOut = dot(e.lx,
+    vec3(e.exitBC ? e.d.t : a.t, e.exitCA ? e.d.t : b.t, e.exitAB ? e.d.t : c.t));
+  // The neighbour slots hold them in ascending order of the vertex ids.
+  int dropped = e.exitAB ? c.id : (e.exitBC ? a.id : b.id); // the vertex d replaces
+  int rank = int(a.id < dropped) + int(b.id < dropped) + int(c.id < dropped) +
+    int(e.d.id < dropped);
+  e.next = rank == 0 ? nb.x : (rank == 1 ? nb.y : (rank == 2 ? nb.z : nb.w));
+  return e;
+}
+
+// Where `move`, the walk goes on through step e's exit face.
+void tetAdvance(bool move, TetStep e, inout int tet, inout TetVertex a, inout TetVertex b,
+  inout TetVertex c, inout float wa, inout float wb, inout float wc)
+{
+  tet = move ? e.next : tet;
+  a = move && e.exitBC ? e.d : a;
+  b = move && e.exitCA ? e.d : b;
+  c = move && e.exitAB ? e.d : c;
+  wa = move ? e.wn.x : wa;
+  wb = move ? e.wn.y : wb;
+  wc = move ? e.wn.z : wc;
+}
+
 #ifdef TET_START_IN_EYE_TET
 // Of the tet with positively oriented vertices `ids`, the face the current
 // ray's line enters through (outward faces the line enters have all sides
@@ -99,46 +161,20 @@ int tetLocate(int tet, inout ivec4 ids, out float leaveT)
   float wc = tetSide(a, b);
   for (int step = 0; step < tetMaxSteps; ++step)
   {
-    int xorIds;
-    ivec4 nb;
-    tetTopology(tet, xorIds, nb);
-    TetVertex d = tetVertex(xorIds ^ a.id ^ b.id ^ c.id, tet);
-    float qa = tetSide(d, a);
-    float qb = tetSide(d, b);
-    float qc = tetSide(d, c);
-    float sAB = min(qa, -qb);
-    float sBC = min(qb, -qc);
-    float sCA = min(qc, -qa);
-    bool exitAB = sAB >= sBC && sAB >= sCA;
-    bool exitBC = !exitAB && sBC >= sCA;
-    bool exitCA = !exitAB && !exitBC;
-    vec3 wn = exitAB ? vec3(-qb, qa, wc) : (exitBC ? vec3(wa, -qc, qb) : vec3(qc, wb, -qa));
-    vec3 lx = max(wn, 0.0);
-    float lxs = lx.x + lx.y + lx.z;
-    lx = lxs > 0.0 ? lx * (1.0 / lxs) : vec3(1.0 / 3.0);
-    vec3 exitT = vec3(exitBC ? d.t : a.t, exitCA ? d.t : b.t, exitAB ? d.t : c.t);
-    leaveT = dot(lx, exitT);
+    TetStep e = tetStep(tet, a, b, c, wa, wb, wc);
+    leaveT = e.tOut;
     if (leaveT >= 1.0)
     {
       vec3 pa = tetPoint(a.id);
-      float det = dot(tetPoint(b.id) - pa, cross(tetPoint(c.id) - pa, tetPoint(d.id) - pa));
-      ids = det > 0.0 ? ivec4(a.id, b.id, c.id, d.id) : ivec4(a.id, c.id, b.id, d.id);
+      float det = dot(tetPoint(b.id) - pa, cross(tetPoint(c.id) - pa, tetPoint(e.d.id) - pa));
+      ids = det > 0.0 ? ivec4(a.id, b.id, c.id, e.d.id) : ivec4(a.id, c.id, b.id, e.d.id);
       return tet;
     }
-    int dropped = exitAB ? c.id : (exitBC ? a.id : b.id);
-    int rank = int(a.id < dropped) + int(b.id < dropped) + int(c.id < dropped) + int(d.id < dropped);
-    int next = rank == 0 ? nb.x : (rank == 1 ? nb.y : (rank == 2 ? nb.z : nb.w));
-    if (next < 0)
+    if (e.next < 0)
     {
       return -1;
     }
-    tet = next;
-    a = exitBC ? d : a;
-    b = exitCA ? d : b;
-    c = exitAB ? d : c;
-    wa = wn.x;
-    wb = wn.y;
-    wc = wn.z;
+    tetAdvance(true, e, tet, a, b, c, wa, wb, wc);
   }
   return -1;
 }
@@ -261,37 +297,15 @@ void main()
   for (; step < tetMaxSteps; ++step)
   {
     tetRelaxed = stuck > 32 ? 1.0 : 0.0;
-    int xorIds;
-    ivec4 nb;
-    tetTopology(tet, xorIds, nb);
-    TetVertex d = tetVertex(xorIds ^ a.id ^ b.id ^ c.id, tet);
-    float qa = tetSide(d, a);
-    float qb = tetSide(d, b);
-    float qc = tetSide(d, c);
-    // Exit through (a,b,d), (b,c,d) or (c,a,d): the one the ray is inside
-    // of; if rounding leaves none, the nearest to it.
-    float sAB = min(qa, -qb);
-    float sBC = min(qb, -qc);
-    float sCA = min(qc, -qa);
-    bool exitAB = sAB >= sBC && sAB >= sCA;
-    bool exitBC = !exitAB && sBC >= sCA;
-    bool exitCA = !exitAB && !exitBC;
-    // The exit face is the entry face with one vertex (`dropped`) replaced
-    // by d, in the same cyclic order: (a, b, d), (d, b, c) or (a, d, c).
-    // wn: its sides opposite its vertices in that order.
-    int dropped = exitAB ? c.id : (exitBC ? a.id : b.id);
-    vec3 wn = exitAB ? vec3(-qb, qa, wc) : (exitBC ? vec3(wa, -qc, qb) : vec3(qc, wb, -qa));
-    vec3 lx = max(wn, 0.0);
-    float lxs = lx.x + lx.y + lx.z;
-    lx = lxs > 0.0 ? lx * (1.0 / lxs) : vec3(1.0 / 3.0); // one division, not three
-    vec3 exitT = vec3(exitBC ? d.t : a.t, exitCA ? d.t : b.t, exitAB ? d.t : c.t);
-    float tOut = max(tIn, dot(lx, exitT));
+    TetStep e = tetStep(tet, a, b, c, wa, wb, wc);
+    float tOut = max(tIn, e.tOut);
 #ifdef TET_CELL_SCALARS
     float sOut = sIn;
     bool missing = !(sIn < tetMissingScalar);
 #else
-    float sOut = dot(lx, vec3(exitBC ? d.s : a.s, exitCA ? d.s : b.s, exitAB ? d.s : c.s));
-    bool missing = !(max(max(a.s, b.s), max(c.s, d.s)) < tetMissingScalar);
+    float sOut =
+      dot(e.lx, vec3(e.exitBC ? e.d.s : a.s, e.exitCA ? e.d.s : b.s, e.exitAB ? e.d.s : c.s));
+    bool missing = !(max(max(a.s, b.s), max(c.s, e.d.s)) < tetMissingScalar);
 #endif
 
     // The part of this tet's segment between the near plane and tEnd.
@@ -314,8 +328,7 @@ void main()
 #else
     bool finish = tOut >= tEnd || acc.a >= tetOpacityThreshold;
 #endif
-    int rank = int(a.id < dropped) + int(b.id < dropped) + int(c.id < dropped) + int(d.id < dropped);
-    int next = rank == 0 ? nb.x : (rank == 1 ? nb.y : (rank == 2 ? nb.z : nb.w));
+    int next = e.next;
     bool leave = !finish && next < 0;
     bool move = !finish && !leave;
     stuck = stuck > 32 ? stuck : (tOut > tIn ? 0 : stuck + 1);
@@ -325,13 +338,7 @@ void main()
     // own entry face, so every peel moves on and the loop ends.  A ray that
     // leaves through a face on the convex hull never comes back: done.
     resume = leave && next != -2 ? max(tOut - tetPeelTolerance, tEntryFace) : resume;
-    tet = move ? next : tet;
-    a = move && exitBC ? d : a;
-    b = move && exitCA ? d : b;
-    c = move && exitAB ? d : c;
-    wa = move ? wn.x : wa;
-    wb = move ? wn.y : wb;
-    wc = move ? wn.z : wc;
+    tetAdvance(move, e, tet, a, b, c, wa, wb, wc);
     tIn = move ? tOut : tIn;
 #ifdef TET_CELL_SCALARS
     sIn = move ? tetCellScalar(tet) : sIn;
