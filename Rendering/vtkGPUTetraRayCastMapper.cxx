@@ -309,7 +309,6 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
   double resumeStart = -3.0e38;
   int eyeTet = -1;
   glm::ivec4 eyeVertices(0);
-  bool startWalk = false;
   glm::vec3 startPoint(0.0f);
   int startTet = -1;
   glm::ivec4 startVertices(0);
@@ -330,21 +329,27 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     // from a point inside the mesh, 5e-6 of its size off the boundary (up to
     // 16 times that at a sharp corner), to their near-plane points, and
     // start from there: the rays themselves stay exact.
-    const double* b = this->Mesh->GetBounds();
-    const double size = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) +
-      (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
-    double moved[3];
-    startTet = frames.Eye.w > 0.0
-      ? static_cast<int>(this->Mesh->NudgeOffBoundary(eyeData, 5e-6 * size, moved))
-      : -1;
+    // The scan of the boundary faces runs again only when the eye or the
+    // mesh changed.
+    StartCache& cache = this->Start;
+    if (frames.Eye.w > 0.0 &&
+      (cache.Mesh != this->Mesh->GetMTime() || cache.Eye != frames.EyeData))
+    {
+      const double* b = this->Mesh->GetBounds();
+      const double size = std::sqrt((b[1] - b[0]) * (b[1] - b[0]) +
+        (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+      double moved[3];
+      cache.Tet = this->Mesh->NudgeOffBoundary(eyeData, 5e-6 * size, moved);
+      cache.Moved = glm::dvec3(moved[0], moved[1], moved[2]);
+      cache.Eye = frames.EyeData;
+      cache.Mesh = this->Mesh->GetMTime();
+    }
+    startTet = frames.Eye.w > 0.0 ? static_cast<int>(cache.Tet) : -1;
     if (startTet >= 0)
     {
-      startWalk = true;
-      const double* center = this->Buffers->GetCenter();
-      for (int k = 0; k < 3; ++k)
-      {
-        startPoint[k] = static_cast<float>((moved[k] - center[k]) / this->Buffers->GetScale());
-      }
+      const glm::dvec3 center(
+        this->Buffers->GetCenter()[0], this->Buffers->GetCenter()[1], this->Buffers->GetCenter()[2]);
+      startPoint = glm::vec3((cache.Moved - center) / this->Buffers->GetScale());
       const auto& v = this->Mesh->GetTets()[startTet];
       startVertices = glm::ivec4(v[0], v[1], v[2], v[3]);
     }
@@ -463,7 +468,6 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     const int ev23[2] = { eyeVertices.z, eyeVertices.w };
     walk->SetUniform2i("tetEyeVertices01", ev01);
     walk->SetUniform2i("tetEyeVertices23", ev23);
-    walk->SetUniformi("tetStartWalk", startWalk ? 1 : 0);
     walk->SetUniform3f("tetStartPoint", glm::value_ptr(startPoint));
     walk->SetUniformi("tetStartTet", startTet);
     const int sv01[2] = { startVertices.x, startVertices.y };
@@ -485,7 +489,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     ++this->LastPasses;
   };
 
-  if (eyeTet >= 0 || startWalk)
+  if (eyeTet >= 0 || startTet >= 0)
   {
     runWalk(true);
   }

@@ -80,6 +80,12 @@ private:
   size_t Mask = 0;
 };
 
+// The point `id` of a flat x, y, z array.
+glm::dvec3 PointOf(const std::vector<double>& points, int id)
+{
+  return glm::dvec3(points[3 * id], points[3 * id + 1], points[3 * id + 2]);
+}
+
 // Point count of a 3D cell type we can split into tets: 0 for cells we
 // ignore (lower dimensions, polyhedra), -1 for variable counts.
 int VolumeCellSize(int type)
@@ -495,9 +501,7 @@ void vtkTetMesh::FindHullFaces()
   const size_t numFaces = this->BoundaryFaces.size();
   this->HullFaces.assign(numFaces, 0);
   this->NumberOfHullFaces = 0;
-  auto point = [this](int v) {
-    return glm::dvec3(this->Points[3 * v], this->Points[3 * v + 1], this->Points[3 * v + 2]);
-  };
+  auto point = [this](int v) { return PointOf(this->Points, v); };
   // Only boundary vertices are tested below, which holds when the tets do
   // not fold over each other: across every interior face, the neighbour's
   // far vertex lies in front of the face.  A folded mesh gets no hull faces.
@@ -657,8 +661,7 @@ bool vtkTetMesh::TetContains(vtkIdType t, const double p[3], double tolerance) c
   glm::dvec3 v[4];
   for (int k = 0; k < 4; ++k)
   {
-    v[k] = glm::dvec3(
-      this->Points[3 * tet[k]], this->Points[3 * tet[k] + 1], this->Points[3 * tet[k] + 2]);
+    v[k] = PointOf(this->Points, tet[k]);
   }
   const glm::dvec3 q(p[0], p[1], p[2]);
   const double det = glm::dot(v[1] - v[0], glm::cross(v[2] - v[0], v[3] - v[0]));
@@ -689,9 +692,7 @@ vtkIdType vtkTetMesh::NudgeOffBoundary(
       return -1;
     }
   }
-  auto point = [this](int id) {
-    return glm::dvec3(this->Points[3 * id], this->Points[3 * id + 1], this->Points[3 * id + 2]);
-  };
+  auto point = [this](int id) { return PointOf(this->Points, id); };
   // The boundary faces within margin of p (point-triangle distance), by
   // their planes: inward unit normal and signed distance of p (+ inside).
   std::vector<std::pair<glm::dvec3, double>> near;

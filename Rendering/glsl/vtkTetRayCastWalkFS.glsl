@@ -23,9 +23,9 @@ uniform sampler2D tetState;          // (t resume, max scalar, steps, done)
 uniform int tetEyeTet;
 uniform ivec2 tetEyeVertices01;      // the eye tet's vertices, positively oriented
 uniform ivec2 tetEyeVertices23;
-uniform int tetStartWalk;            // 1: the eye is on the boundary to rounding, and each
+uniform int tetStartTet;             // >= 0: the eye is on the boundary to rounding, and each
 uniform vec3 tetStartPoint;          // ray first walks from this point inside tetStartTet
-uniform int tetStartTet;             // to its own near-plane point (tetLocate)
+                                     // to its own near-plane point (tetLocate)
 uniform ivec2 tetStartVertices01;    // its vertices, positively oriented
 uniform ivec2 tetStartVertices23;
 uniform int tetMaxSteps;
@@ -148,7 +148,7 @@ void tetEnterTet(ivec4 ids, int tet, out TetVertex a, out TetVertex b, out TetVe
 // From tet (vertices ids) along the current ray, the tet that holds its
 // point at t = 1, with its vertices positively oriented in ids; -1 where the
 // ray leaves the mesh before, at t = leaveT.  No integral: this only finds
-// where a ray from an eye on the boundary starts (tetStartWalk).
+// where a ray from an eye on the boundary starts (tetStartTet).
 int tetLocate(int tet, inout ivec4 ids, out float leaveT)
 {
   leaveT = 0.0;
@@ -222,7 +222,7 @@ void main()
   // the walk left.
   tet = tetEyeTet;
   ivec4 ids = ivec4(tetEyeVertices01, tetEyeVertices23);
-  if (tetStartWalk != 0)
+  if (tetStartTet >= 0)
   {
     tetSetRay(tetStartPoint, origin - tetStartPoint);
     ivec4 located = ivec4(tetStartVertices01, tetStartVertices23);
