@@ -1,54 +1,103 @@
-"""pyvista integration: :func:`add_volume`, the TetVolume way of ``Plotter.add_volume``.
+"""pyvista integration: :func:`add_volume` is ``pyvista.Plotter.add_volume`` with our mapper.
 
-::
+A script written for pyvista switches with one line, same arguments::
 
-    import pyvista as pv, tetvolume
-    mesh = pv.read("Data/spx/spx.vtk")
-    pl = pv.Plotter(off_screen=True)
-    tetvolume.add_volume(pl, mesh, cmap="viridis", opacity="sigmoid_5")
-    pl.screenshot("spx.png")
+    pl.add_volume(mesh, scalars="Pressure", cmap="viridis", opacity="sigmoid")
+    tetvolume.add_volume(pl, mesh, scalars="Pressure", cmap="viridis", opacity="sigmoid")
 
-The arguments mean what they mean in ``pyvista.Plotter.add_volume``
-(pyvista 0.46.5): ``scalars`` (name or array, point or cell), ``clim``
-(None, a float c for (-c, c), or (lo, hi)), ``cmap`` (a matplotlib name, a
-list of colours or a ``pyvista.LookupTable``), ``opacity`` (pyvista's presets,
-a float, or an array interpolated over the colormap, through pyvista's own
-``LookupTable.apply_opacity``), ``opacity_unit_distance``, ``blending``,
-``show_scalar_bar`` / ``scalar_bar_args``, and the keyword arguments
-``n_colors``, ``flip_scalars``, ``reset_camera``, ``name``, ``ambient``,
-``culling``, ``pickable``, ``preference``, ``annotations``, ``shade``,
-``diffuse``, ``specular``, ``specular_power``, ``render``, ``user_matrix``,
-``log_scale`` and the aliases ``rng`` (clim) and ``colormap`` (cmap).
+pyvista's own ``add_volume`` (0.46.5) does all the work it does for any
+volume: it copies the mesh (cell data averaged to the points), splits cells
+that are not tetrahedra, picks the scalars and their association, builds the
+lookup table (colormap, opacity preset or array, ``clim``, ``n_colors``,
+``flip_scalars``, ``categories``, ``log_scale``, ``annotations``) and the
+volume property, adds the volume (``name`` replaces an earlier actor,
+``reset_camera``, ``pickable``, ``user_matrix``) and the scalar bar
+(``scalar_bar_args``).  Then the volume gets a TetVolume mapper on the same
+input, the same scalar selection, the same lookup table and scalar range, so
+the picture is the one pyvista's mapper draws, integrated exactly and on the
+GPU.  pyvista's mapper never renders.
 
-Differences from pyvista:
+What cannot apply (see :data:`PARAMETERS`, one entry for each of pyvista's
+parameters): ``blending`` other than 'composite' or 'maximum' and any
+``mapper=`` are refused; ``multi_colors=True`` is refused (a MultiBlock
+becomes one mesh, merged, so that it composites exactly); ``shade=True``
+warns (the TetVolume mappers do not shade yet: ``ambient``, ``diffuse``,
+``specular``, ``specular_power`` stay in the volume property without effect,
+as with VTK's unstructured grid mapper that pyvista uses); ``culling`` warns
+(a volume has no faces to cull; pyvista ignores it too); ``resolution`` for a
+dataset warns (it only scales numpy arrays).  Direct RGBA scalars are refused.
 
-- The mesh is not converted: any dataset goes to the mapper as it is (it
-  splits non-tetrahedral cells itself) and cell data stays cell data
-  (constant per tet) instead of being averaged to the points.
-- ``opacity_unit_distance`` defaults to ``length / (cbrt(n_points) - 1)``,
-  see :func:`tetvolume.transfer.default_opacity_unit_distance` (pyvista
-  leaves VTK's 1.0 for unstructured grids).
-- ``blending`` is 'composite' or 'maximum' (what the mappers implement).
-- Multi-component scalars are rendered by magnitude (or one component:
-  ``component=i``); direct RGBA scalars are not supported.
-- ``opacity_convention='unstructured_grid'`` (default, VTK's unstructured
-  mappers' meaning of opacity) or ``'gpu_ray_cast'`` (vtkGPUVolumeRayCastMapper's).
-- ``method`` picks the mapper: 'raycast' or 'projection'.
+Beyond pyvista (keyword only):
 
-Multisampling: both TetVolume mappers currently draw nothing into a
-multisampled framebuffer (VTK 9.1, Mesa; pyvista turns on 8x MSAA by
-default), so :func:`add_volume` turns the plotter's MSAA off, with a
-warning, until the mappers handle it.  FXAA/SSAA still work.
+- ``method``: 'raycast' (``vtkGPUTetraRayCastMapper``) or 'projection'
+  (``vtkGPUCellProjectionMapper``).
+- ``opacity_convention``: 'unstructured_grid' or 'gpu_ray_cast'.  By default
+  it is the convention of the mapper pyvista would have used: VTK's
+  unstructured one for meshes, vtkGPUVolumeRayCastMapper's for ImageData and
+  RectilinearGrid.
+- Any VTK dataset (not only pyvista's) and a MultiBlock (merged).
+- Vector scalars, which pyvista refuses: their magnitude, or ``component=i``.
+
+Anti-aliasing is pyvista's: both mappers draw into a multisampled window
+the picture they draw into a plain one.
 """
 
+import inspect
 import warnings
 
 import numpy as np
 
-from .errors import InputError
 from .render import mapper_class
 
+#: What becomes of each parameter of ``pyvista.Plotter.add_volume`` (0.46.5):
+#: "pyvista" (pyvista does it, our mapper draws the same picture),
+#: "refused" (an error saying why), "warned" (kept, a warning says it has no
+#: effect), with why.  Testing/Python/test_add_volume_parameters.py fails when
+#: pyvista gains a parameter missing here.
+PARAMETERS = {
+    "volume": ("pyvista", "any 3D dataset; non-tetrahedral cells split; a MultiBlock merged; "
+                          "a numpy array becomes pyvista's ImageData"),
+    "scalars": ("pyvista", "name or array, point or cell; vectors by magnitude or component=; "
+                           "direct RGBA refused (no direct-colour rendering)"),
+    "clim": ("pyvista", "lookup table and scalar range"),
+    "resolution": ("pyvista", "spacing of a numpy volume; warned for a dataset, which it "
+                              "does not change"),
+    "opacity": ("pyvista", "presets, a float or an array, in the lookup table"),
+    "n_colors": ("pyvista", "lookup table (each colour is a transfer-function node)"),
+    "cmap": ("pyvista", "lookup table"),
+    "flip_scalars": ("pyvista", "lookup table"),
+    "reset_camera": ("pyvista", "add_actor"),
+    "name": ("pyvista", "replaces the actor of that name"),
+    "ambient": ("pyvista", "volume property; no effect without shading"),
+    "categories": ("pyvista", "lookup table"),
+    "culling": ("warned", "a volume has no faces to cull (pyvista ignores it too)"),
+    "multi_colors": ("refused", "True needs one volume per block; a MultiBlock is merged into "
+                                "one mesh, which composites exactly"),
+    "blending": ("refused", "'composite' and 'maximum' work; 'additive', 'minimum' and "
+                            "'average' are not implemented by the TetVolume mappers"),
+    "mapper": ("refused", "the mapper is TetVolume's: pick it with method='raycast' or "
+                          "'projection'"),
+    "scalar_bar_args": ("pyvista", "the scalar bar"),
+    "show_scalar_bar": ("pyvista", "the scalar bar"),
+    "annotations": ("pyvista", "lookup table, shown by the scalar bar"),
+    "pickable": ("pyvista", "add_actor"),
+    "preference": ("pyvista", "point or cell array of that name"),
+    "opacity_unit_distance": ("pyvista", "volume property (pyvista's default: VTK's 1.0 for "
+                                         "meshes, one cell for images)"),
+    "shade": ("warned", "the TetVolume mappers do not shade yet"),
+    "diffuse": ("pyvista", "volume property; no effect without shading"),
+    "specular": ("pyvista", "volume property; no effect without shading"),
+    "specular_power": ("pyvista", "volume property; no effect without shading"),
+    "render": ("pyvista", "renders with our mapper once it is in place"),
+    "user_matrix": ("pyvista", "the volume's matrix, which both mappers apply"),
+    "log_scale": ("pyvista", "lookup table"),
+    "kwargs": ("pyvista", "its aliases rng, colormap, backface_culling; anything else is "
+                          "pyvista's TypeError"),
+}
+
 _MAPPER_CLASSES = {}
+_BLENDING = {"composite", "comp", "maximum", "max", "maximum_intensity", 0, 1}
+_CONVENTIONS = ("unstructured_grid", "gpu_ray_cast")
 
 
 def _pyvista_mapper_class(method):
@@ -71,221 +120,188 @@ def _pyvista_mapper_class(method):
     return cls
 
 
-_BLENDING = {"composite": "composite", "comp": "composite",
-             "maximum": "maximum", "max": "maximum", "maximum_intensity": "maximum"}
-
-_KWARGS = {
-    "n_colors", "flip_scalars", "reset_camera", "name", "ambient", "categories", "culling",
-    "pickable", "preference", "annotations", "shade", "diffuse", "specular", "specular_power",
-    "render", "user_matrix", "log_scale", "scalar_bar_args", "opacity_convention", "component",
-}
-
-
-def _disable_msaa(plotter):
-    window = plotter.render_window
-    if window is not None and window.GetMultiSamples() > 0:
-        warnings.warn(
-            f"tetvolume.add_volume: turning the plotter's multisampling off "
-            f"({window.GetMultiSamples()}x MSAA): the TetVolume mappers draw nothing into a "
-            "multisampled framebuffer yet. Use plotter.enable_anti_aliasing('ssaa') or 'fxaa' "
-            "for anti-aliasing.", UserWarning, stacklevel=3)
-        window.SetMultiSamples(0)
-
-
-def _as_dataset(mesh):
+def _bind(plotter, args, kwargs):
+    """pyvista's arguments by name (its defaults filled in), as its add_volume binds them."""
     import pyvista
 
-    if isinstance(mesh, np.ndarray):
-        raise TypeError("tetvolume.add_volume takes a mesh (a pyvista or VTK dataset); for a "
-                        "numpy volume use pyvista.Plotter.add_volume")
+    signature = inspect.signature(pyvista.Plotter.add_volume)
     try:
-        wrapped = pyvista.wrap(mesh)
+        bound = signature.bind(plotter, *args, **kwargs)
+    except TypeError as e:
+        raise TypeError(f"add_volume(): {e}") from None
+    bound.apply_defaults()
+    named = dict(bound.arguments)
+    del named["self"]
+    return named, named.pop("kwargs")
+
+
+def _refuse(named, extra):
+    if named["mapper"] is not None:
+        raise TypeError(f"mapper={named['mapper']!r}: {PARAMETERS['mapper'][1]}")
+    blending = named["blending"]
+    if (blending.lower() if isinstance(blending, str) else blending) not in _BLENDING:
+        raise ValueError(f"Blending mode {blending!r} is not supported by the TetVolume mappers; "
+                         "use 'composite' or 'maximum'")
+    if named["multi_colors"]:
+        raise ValueError(f"multi_colors=True: {PARAMETERS['multi_colors'][1]}")
+    if "scalar" in extra:  # pyvista's own message, before anything else happens
+        raise TypeError("`scalar` is an invalid keyword argument for `add_volume`. "
+                        "Perhaps you mean `scalars` with an s?")
+
+
+def _warn_no_effect(named, extra):
+    culling = extra.get("backface_culling", named["culling"])
+    if culling:
+        warnings.warn(f"tetvolume.add_volume: culling={culling!r} has no effect: "
+                      f"{PARAMETERS['culling'][1]}", UserWarning, stacklevel=3)
+    if named["shade"]:
+        warnings.warn("tetvolume.add_volume: shade=True has no effect: the TetVolume mappers do "
+                      "not shade yet (ambient, diffuse, specular and specular_power are kept in "
+                      "the volume property for when they do)", UserWarning, stacklevel=3)
+    if named["resolution"] is not None and not isinstance(named["volume"], np.ndarray):
+        warnings.warn("tetvolume.add_volume: resolution= only sets the spacing of a numpy volume; "
+                      "a dataset keeps its points", UserWarning, stacklevel=3)
+
+
+def _as_dataset(volume):
+    """A pyvista dataset pyvista's add_volume takes (VTK datasets wrapped, MultiBlocks merged)."""
+    import pyvista
+
+    from .readers import check_volumetric
+
+    if isinstance(volume, np.ndarray):
+        return volume
+    try:
+        wrapped = pyvista.wrap(volume)
     except Exception:
         wrapped = None
     if isinstance(wrapped, pyvista.MultiBlock):
         wrapped = wrapped.combine()
     if not isinstance(wrapped, pyvista.DataSet):
-        raise TypeError(f"tetvolume.add_volume takes a pyvista or VTK dataset, not "
-                        f"{type(mesh).__name__}")
+        raise TypeError(f"tetvolume.add_volume takes a pyvista or VTK dataset or a numpy array, "
+                        f"not {type(volume).__name__}")
     if isinstance(wrapped, pyvista.PolyData):
         raise TypeError(f"Type {type(wrapped)} not supported for volume rendering as it is not 3D.")
-    from .readers import check_volumetric
-
-    check_volumetric(wrapped, "mesh")
+    check_volumetric(wrapped, "volume")
     return wrapped
 
 
-def _resolve_scalars(mesh, scalars, preference, component):
-    """(copy-or-mesh, association, name, values, title) as pyvista picks scalars."""
-    from pyvista.core.utilities.arrays import FieldAssociation, get_array, get_array_association
+def _one_component(volume, named, component):
+    """Replace vector scalars by their magnitude or one component (pyvista refuses them)."""
+    from pyvista.core.utilities.arrays import get_array
 
+    scalars = named["scalars"]
+    if isinstance(volume, np.ndarray):
+        return
     if scalars is None:
-        values = mesh.active_scalars
-        if values is None or not np.issubdtype(values.dtype, np.number):
-            names = mesh.array_names
-            raise InputError("No scalars to use for volume rendering." + (
-                f" Pass scalars= one of {names}." if names else " The mesh has no data arrays."))
-        field, name = mesh.active_scalars_info
-        assoc = "point" if field == FieldAssociation.POINT else "cell"
-        title = name
+        values, title = volume.active_scalars, volume.active_scalars_info[1]
     elif isinstance(scalars, str):
-        name = scalars
-        try:
-            field = get_array_association(mesh, name, preference=preference, err=True)
-        except (KeyError, ValueError):
-            raise InputError(f"Data array '{name}' not present in this dataset "
-                             f"(arrays: {mesh.array_names})") from None
-        if field not in (FieldAssociation.POINT, FieldAssociation.CELL):
-            raise InputError(f"array '{name}' is field data; volume rendering needs point or cell data")
-        assoc = "point" if field == FieldAssociation.POINT else "cell"
-        values = get_array(mesh, name, preference=assoc, err=True)
-        title = name
+        values, title = get_array(volume, scalars, preference=named["preference"]), scalars
     else:
-        values = np.asarray(scalars)
-        n = values.shape[0] if values.ndim else 0
-        if n == mesh.n_points and (n != mesh.n_cells or preference == "point"):
-            assoc = "point"
-        elif n == mesh.n_cells:
-            assoc = "cell"
-        else:
-            raise ValueError(f"scalars of length {n} match neither the {mesh.n_points} points "
-                             f"nor the {mesh.n_cells} cells")
-        name = title = "Data"
-        mesh = mesh.copy(deep=False)
-        (mesh.point_data if assoc == "point" else mesh.cell_data)[name] = values
-    if not np.issubdtype(values.dtype, np.number):
-        raise TypeError("Non-numeric scalars are currently not supported for volume rendering.")
-    if values.ndim == 2 and values.shape[1] == 4 and values.dtype == np.uint8:
-        raise ValueError("direct RGBA scalars are not supported by the TetVolume mappers")
-    if values.ndim > 2:
-        raise ValueError("`add_volume` only supports scalars with 1 or 2 dimensions")
-    if values.ndim == 2 and values.shape[1] > 1:
-        if component is None:
-            mapped = np.linalg.norm(values.astype(float), axis=1)
-        else:
-            if not 0 <= component < values.shape[1]:
-                raise ValueError(f"component {component} out of range for {values.shape[1]} components")
-            mapped = values[:, component].astype(float)
+        values, title = np.asarray(scalars), None
+    if values is None or values.ndim != 2 or not np.issubdtype(values.dtype, np.number):
+        if component is not None:
+            raise ValueError(f"component={component}: the scalars have one component")
+        return  # pyvista's checks and messages
+    if values.shape[1] == 4 and values.dtype == np.uint8:
+        raise ValueError("direct RGBA scalars (4 uint8 components) are not supported by the "
+                         "TetVolume mappers; pass one array to map through a colormap")
+    if component is None:
+        mapped = np.linalg.norm(values.astype(float), axis=1)
+    elif 0 <= component < values.shape[1]:
+        mapped = values[:, component].astype(float)
     else:
-        mapped = values.reshape(values.shape[0]).astype(float)
-    return mesh, assoc, name, mapped, title
+        raise ValueError(f"component={component} out of range for {values.shape[1]} components")
+    named["scalars"] = mapped
+    if title:
+        bar = dict(named["scalar_bar_args"] or {})
+        bar.setdefault("title", title)
+        named["scalar_bar_args"] = bar
 
 
-def add_volume(plotter, mesh, scalars=None, method="raycast", cmap=None, opacity="linear",
-               clim=None, opacity_unit_distance=None, blending="composite", show_scalar_bar=True,
+def _take_over(plotter, actor, cls, opacity_convention):
+    """Give pyvista's volume our mapper, on its mapper's input and scalar selection."""
+    from vtkmodules.vtkRenderingVolume import vtkUnstructuredGridVolumeMapper
+
+    theirs = actor.mapper
+    ours = cls(theme=plotter._theme)
+    ours.SetInputData(theirs.GetInputDataObject(0, 0))
+    ours.SetScalarMode(theirs.GetScalarMode())
+    ours.SetArrayAccessMode(theirs.GetArrayAccessMode())
+    if theirs.GetArrayAccessMode() == 0:  # VTK_GET_ARRAY_BY_ID
+        ours.SelectScalarArray(theirs.GetArrayId())
+    elif theirs.GetArrayName():
+        ours.SelectScalarArray(theirs.GetArrayName())
+    ours.SetBlendMode(theirs.GetBlendMode())
+    ours.lookup_table = theirs.lookup_table
+    ours.scalar_range = theirs.scalar_range
+    if opacity_convention is None:  # the convention of the mapper pyvista chose
+        unstructured = isinstance(theirs, vtkUnstructuredGridVolumeMapper)
+        opacity_convention = "unstructured_grid" if unstructured else "gpu_ray_cast"
+    if opacity_convention == "gpu_ray_cast":
+        ours.SetOpacityConventionToGPURayCast()
+    actor.mapper = ours
+    plotter.mapper = ours
+    # The scalar bar keeps its mappers to update their ranges (update_scalar_bar_range).
+    for mappers in getattr(plotter.scalar_bars, "_scalar_bar_mappers", {}).values():
+        mappers[:] = [ours if m is theirs else m for m in mappers]
+    theirs.RemoveAllInputs()
+    return ours
+
+
+def add_volume(plotter, *args, method="raycast", opacity_convention=None, component=None,
                **kwargs):
-    """Add a tetrahedral-mesh volume rendering to a ``pyvista.Plotter``.
-
-    See the module docstring for the arguments (they mirror
-    ``pyvista.Plotter.add_volume``).
+    """``plotter.add_volume(*args, **kwargs)`` rendered by a TetVolume mapper.
 
     Parameters
     ----------
     plotter : pyvista.Plotter
-    mesh : pyvista.DataSet or vtkDataSet
-        Any volumetric dataset; non-tetrahedral cells are split by the mapper.
+    *args, **kwargs
+        Those of ``pyvista.Plotter.add_volume``, with its meaning (see the
+        module docstring and :data:`PARAMETERS` for the few that differ).
     method : str
         'raycast' (``tetvolume.vtkGPUTetraRayCastMapper``) or 'projection'
         (``tetvolume.vtkGPUCellProjectionMapper``; NotBuiltError, a
         NotImplementedError, when this build lacks it).
+    opacity_convention : str, optional
+        'unstructured_grid' or 'gpu_ray_cast'; by default that of the mapper
+        pyvista would have used.
+    component : int, optional
+        For vector scalars: the component to render (default: the magnitude).
 
     Returns
     -------
     pyvista.plotting.volume.Volume
-        The volume (a ``vtkVolume``) added to ``plotter.renderer``; its
-        ``mapper`` is the TetVolume mapper (with pyvista's mapper interface).
+        pyvista's volume, in ``plotter.renderer``, with our mapper
+        (``actor.mapper``, also ``plotter.mapper``).
     """
-    import pyvista
-    from pyvista.plotting.volume import Volume
-
-    from .transfer import (default_opacity_unit_distance, make_lookup_table, make_volume_property,
-                           resolve_clim)
-
-    clim = kwargs.pop("rng", clim)
-    cmap = kwargs.pop("colormap", cmap)
-    culling = kwargs.pop("backface_culling", kwargs.pop("culling", False))
-    if "scalar" in kwargs:
-        raise TypeError("`scalar` is an invalid keyword argument for `add_volume`. "
-                        "Perhaps you mean `scalars` with an s?")
-    if "mapper" in kwargs:
-        raise TypeError("tetvolume.add_volume picks its mapper with method='raycast' or "
-                        "'projection', not mapper=")
-    unknown = sorted(set(kwargs) - _KWARGS)
-    if unknown:
-        raise TypeError(f"add_volume() got unexpected keyword argument(s) {', '.join(unknown)}")
     if method not in ("raycast", "projection"):
         raise ValueError(f"method '{method}': one of 'raycast', 'projection'")
-    mode = _BLENDING.get(str(blending).lower())
-    if mode is None:
-        raise ValueError(f"Blending mode '{blending}' is not supported by the TetVolume mappers; "
-                         "use 'composite' or 'maximum'")
-    convention = kwargs.get("opacity_convention", "unstructured_grid")
-    if convention not in ("unstructured_grid", "gpu_ray_cast"):
-        raise ValueError(f"opacity_convention '{convention}': 'unstructured_grid' or 'gpu_ray_cast'")
-
+    if opacity_convention not in (None, *_CONVENTIONS):
+        raise ValueError(f"opacity_convention '{opacity_convention}': 'unstructured_grid' or "
+                         "'gpu_ray_cast'")
     cls = _pyvista_mapper_class(method)  # NotBuiltError before any other work
-    mesh = _as_dataset(mesh)
-    mesh, assoc, name, values, title = _resolve_scalars(
-        mesh, scalars, kwargs.get("preference", "point"), kwargs.get("component"))
+    named, extra = _bind(plotter, args, kwargs)
+    _refuse(named, extra)
+    named["volume"] = _as_dataset(named["volume"])
+    _one_component(named["volume"], named, component)
+    _warn_no_effect(named, extra)
 
-    clim = resolve_clim(clim, values)
-    if kwargs.get("log_scale") and clim[0] <= 0:
-        import sys
-        clim = (sys.float_info.min, clim[1])
-    n_colors = int(kwargs.get("n_colors", 256))
-    categories = kwargs.get("categories", False)
-    if categories:
-        n_colors = len(np.unique(values)) if categories is True else int(categories)
-    if opacity_unit_distance is None:
-        opacity_unit_distance = default_opacity_unit_distance(mesh)
-
-    theme = plotter._theme
-    mapper = cls(theme=theme)
-    lut = make_lookup_table(cmap=cmap, opacity=opacity, clim=clim, n_colors=n_colors,
-                            flip_scalars=kwargs.get("flip_scalars", False),
-                            log_scale=kwargs.get("log_scale", False),
-                            annotations=kwargs.get("annotations"), theme=theme)
-    mapper.lookup_table = lut
-    mapper.scalar_range = clim
-    mapper.SetInputData(mesh)
-    mapper.SelectScalarArray(name)
-    if assoc == "point":
-        mapper.SetScalarModeToUsePointFieldData()
-    else:
-        mapper.SetScalarModeToUseCellFieldData()
-    if kwargs.get("component") is not None:
-        mapper.SetVectorModeToComponent()
-        mapper.SetVectorComponent(int(kwargs["component"]))
-    if convention == "gpu_ray_cast":
-        mapper.SetOpacityConventionToGPURayCast()
-    mapper.blend_mode = mode
-
-    volume = Volume()
-    volume.mapper = mapper
-    user_matrix = kwargs.get("user_matrix")
-    volume.user_matrix = np.eye(4) if user_matrix is None else user_matrix
-    volume.prop = make_volume_property(
-        lut, opacity_unit_distance, ambient=kwargs.get("ambient"),
-        diffuse=kwargs.get("diffuse", 0.7), specular=kwargs.get("specular", 0.2),
-        specular_power=kwargs.get("specular_power", 10.0), shade=kwargs.get("shade", False))
-
-    _disable_msaa(plotter)
-    plotter.mapper = mapper
-    render = kwargs.get("render", True)
-    if render is None:
+    render = named["render"]
+    if render is None:  # pyvista's rule: only once the plotter has been shown
         render = not plotter._first_time
-    actor, _ = plotter.add_actor(
-        volume, reset_camera=kwargs.get("reset_camera"),
-        name=kwargs.get("name") or f"{type(mesh).__name__}({mesh.memory_address})",
-        culling=culling, pickable=kwargs.get("pickable", True), render=render)
-
-    if show_scalar_bar:
-        bar_args = dict(kwargs.get("scalar_bar_args") or {})
-        bar_args.setdefault("title", title)
-        bar_args.setdefault("mapper", mapper)
-        plotter.add_scalar_bar(**bar_args)
-    plotter.renderer.Modified()
+    named["render"] = False  # pyvista's mapper never draws
+    previous = plotter.mapper
+    actor = plotter.add_volume(**named, **extra)
+    try:
+        _take_over(plotter, actor, cls, opacity_convention)
+    except BaseException:
+        plotter.remove_actor(actor, render=False)
+        plotter.mapper = previous
+        raise
+    if render:
+        plotter.render()
     return actor
 
 
-__all__ = ["add_volume"]
+__all__ = ["add_volume", "PARAMETERS"]

@@ -1,22 +1,65 @@
-"""tetvolume.add_volume: the pyvista way, on real data, against baselines."""
+"""tetvolume.add_volume: the pyvista way, on real data, against baselines and the exact reference.
 
-import warnings
+The plotters keep pyvista's default anti-aliasing (8x MSAA asked for; Mesa
+gives 4x): both mappers draw the same picture into it as into a plain window.
+"""
 
 import numpy as np
 import pytest
 from conftest import needs_display
-from vtkmodules.vtkRenderingCore import VTK_SCALAR_MODE_USE_CELL_FIELD_DATA
+from vtkmodules.vtkRenderingCore import (VTK_SCALAR_MODE_USE_CELL_DATA,
+                                         VTK_SCALAR_MODE_USE_POINT_DATA)
 
 SIZE = (200, 200)
 
 
-def _plotter():
+def _plotter(**kwargs):
     import pyvista
 
-    pl = pyvista.Plotter(off_screen=True, window_size=SIZE)
+    pl = pyvista.Plotter(off_screen=True, window_size=SIZE, **kwargs)
     pl.background_color = "black"
-    pl.disable_anti_aliasing()  # see test_multisampling_is_turned_off_with_a_warning
     return pl
+
+
+def exact_picture(pl, actor):
+    """The volume as vtkTetVolumeReference draws it for this camera, over the background.
+
+    Same input, scalars, volume property, matrix, blend mode and opacity
+    convention as the actor's mapper: the picture pyvista's parameters ask
+    for, integrated exactly.  An (h, w, 3) uint8 array, top row first.
+    """
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+
+    import tetvolume
+
+    mapper = actor.mapper
+    ref = tetvolume.vtkTetVolumeReference()
+    ref.SetInputData(mapper.GetInputDataObject(0, 0))
+    ref.SetScalarMode(mapper.GetScalarMode())
+    if mapper.GetArrayName():
+        ref.SetScalarArrayName(mapper.GetArrayName())
+    ref.SetProperty(actor.GetProperty())
+    pl.renderer.ResetCameraClippingRange()
+    ref.SetCamera(pl.camera)
+    ref.SetVolumeMatrix(actor.GetMatrix())
+    ref.SetSize(*SIZE)
+    ref.SetOpacityConvention(mapper.GetOpacityConvention())
+    ref.SetBlendMode(mapper.GetBlendMode())
+    assert ref.Render()
+    rgb = vtkImageData()
+    tetvolume.vtkTetVolumeReference.CompositeOverBackground(
+        ref.GetOutput(), list(pl.background_color.float_rgb), rgb)
+    return vtk_to_numpy(rgb.GetPointData().GetScalars()).reshape(SIZE[1], SIZE[0], 3)[::-1]
+
+
+def assert_exact(img, pl, actor, max_error=2):
+    """Our screenshot (no scalar bar or other props in it) against exact_picture."""
+    ref = exact_picture(pl, actor).astype(int)
+    diff = np.abs(img.astype(int) - ref)
+    assert ref.max() > 50  # something to compare
+    assert diff.max() <= max_error, f"{(diff.max(axis=2) > max_error).sum()} pixels off, " \
+                                    f"up to {diff.max()}/255"
 
 
 def _shoot(pl, view):
@@ -106,8 +149,8 @@ def test_maximum_intensity_post_with_presets_baseline(post, check_baseline):
 
 
 @needs_display
-def test_structured_grid_is_tetrahedralized_by_the_mapper(data_dir, check_baseline):
-    """A PLOT3D structured grid straight from VTK (not pyvista): the mapper splits the hexes."""
+def test_structured_grid_is_tetrahedralized_as_pyvista_does(data_dir, check_baseline):
+    """A PLOT3D structured grid straight from VTK (not pyvista), split as pyvista splits it."""
     import tetvolume
     from tetvolume import readers
 
@@ -115,42 +158,47 @@ def test_structured_grid_is_tetrahedralized_by_the_mapper(data_dir, check_baseli
                                 data_dir / "blunt-fin" / "bluntfinq.bin", function=100)
     assert grid.GetClassName() == "vtkStructuredGrid"
     pl = _plotter()
+    # The unit distance the baseline was made with (about one cell; pyvista's default is 1.0).
     actor = tetvolume.add_volume(pl, grid, cmap="plasma", opacity="sigmoid_5", clim=(0.2, 3.0),
-                                 show_scalar_bar=False)
+                                 opacity_unit_distance=0.7281, show_scalar_bar=False)
     img = _shoot(pl, BLUNTFIN_VIEW)
-    # 5 tets per hexahedron; the 77 of zero volume are dropped (see Data/PROVENANCE.md).
-    _rendered_ok(actor, 187395 - 77)
+    # pyvista casts the 37479 hexahedra to an unstructured grid and triangulates
+    # it (6 tets each, 224874); the mapper drops the 116 of zero volume.
+    assert actor.mapper.GetInputDataObject(0, 0).GetNumberOfCells() == 224874
+    _rendered_ok(actor, 224874 - 116)
     check_baseline(img, "python_add_volume_bluntfin.png")
     pl.close()
 
 
 @needs_display
-def test_cell_scalars_and_numpy_scalars(spx):
+def test_cell_scalars_as_pyvista(spx):
+    """pyvista averages a mesh's cell data to the points; a cell-sized array stays per cell."""
     import tetvolume
 
     cells = spx.point_data_to_cell_data()
     pl = _plotter()
     actor = tetvolume.add_volume(pl, cells, scalars="scalars", show_scalar_bar=False)
-    assert actor.mapper.GetScalarMode() == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA
-    img_cells = _shoot(pl, SPX_VIEW)
+    assert actor.mapper.GetScalarMode() == VTK_SCALAR_MODE_USE_POINT_DATA
+    _shoot(pl, SPX_VIEW)
     _rendered_ok(actor, 12936)
     pl.close()
 
     pl = _plotter()
-    values = np.asarray(spx.point_data["scalars"])
-    actor = tetvolume.add_volume(pl, spx, scalars=values * 2.0, show_scalar_bar=False)
-    img_points = _shoot(pl, SPX_VIEW)
+    values = np.asarray(cells.cell_data["scalars"])
+    actor = tetvolume.add_volume(pl, spx, scalars=values * 2.0, opacity_unit_distance=3.0,
+                                 show_scalar_bar=False)
+    assert actor.mapper.GetScalarMode() == VTK_SCALAR_MODE_USE_CELL_DATA
+    img = _shoot(pl, SPX_VIEW)
     _rendered_ok(actor, 12936)
-    assert "Data" not in spx.point_data  # the caller's mesh is not changed
-    assert actor.mapper.scalar_range == pytest.approx((0.0, 2.0 * values.max()))
+    assert "Data" not in spx.point_data and "Data" not in spx.cell_data  # caller's mesh as it was
+    assert actor.mapper.scalar_range == pytest.approx((values.min() * 2.0, values.max() * 2.0))
+    assert_exact(img, pl, actor)
     pl.close()
-    assert img_cells.max() > 50 and img_points.max() > 50
-    assert not np.array_equal(img_cells, img_points)
 
 
 @needs_display
-def test_image_data_input():
-    """Any dataset: voxels of a pyvista.ImageData are split by the mapper."""
+def test_image_data_input_uses_the_gpu_ray_cast_convention():
+    """ImageData: pyvista would use vtkSmartVolumeMapper, so its opacity convention."""
     import pyvista
 
     import tetvolume
@@ -160,10 +208,12 @@ def test_image_data_input():
     pl = _plotter()
     actor = tetvolume.add_volume(pl, image, cmap="inferno", opacity="linear_r",
                                  show_scalar_bar=False)
+    assert actor.mapper.GetOpacityConvention() == actor.mapper.GPU_RAY_CAST_OPACITY
+    assert actor.prop.GetScalarOpacityUnitDistance() == pytest.approx(image.length / 6.0)
     img = _shoot(pl, ((1.0, 1.0, 1.0), 1.0))
     assert actor.mapper.GetLastInputError() == ""
-    assert actor.mapper.GetMesh().GetNumberOfTets() >= 5 * 6 ** 3
-    assert img.max() > 50
+    assert actor.mapper.GetMesh().GetNumberOfTets() == 5 * 6 ** 3
+    assert_exact(img, pl, actor)
     pl.close()
 
 
@@ -179,12 +229,6 @@ def test_scalar_bar_like_pyvista(spx):
     tetvolume.add_volume(pl, spx, scalars="scalars", show_scalar_bar=False)
     assert len(pl.scalar_bars) == 0
     pl.close()
-    pl = _plotter()
-    tetvolume.add_volume(pl, spx, scalar_bar_args={"title": "SPX"})
-    assert list(pl.scalar_bars.keys()) == ["SPX"]
-    img = pl.screenshot(return_img=True)
-    assert img.max() > 0
-    pl.close()
 
 
 def test_returns_a_volume_in_the_renderer(spx):
@@ -196,77 +240,202 @@ def test_returns_a_volume_in_the_renderer(spx):
     assert isinstance(actor, vtkVolume)
     assert isinstance(actor.mapper, tetvolume.vtkGPUTetraRayCastMapper)
     assert pl.renderer.GetVolumes().IsItemPresent(actor)
+    assert pl.renderer.GetVolumes().GetNumberOfItems() == 1
     assert pl.mapper is actor.mapper
     pl.close()
 
 
-def _tf_samples(prop, lo, hi, n=64):
-    x = np.linspace(lo, hi, n)
-    color = np.array([prop.GetRGBTransferFunction().GetColor(v) for v in x])
-    opacity = np.array([prop.GetScalarOpacity().GetValue(v) for v in x])
-    return color, opacity
-
-
-@pytest.mark.parametrize("opacity", ["linear", "geom_r", "sigmoid_5", [0.0, 0.8, 0.1, 0.6], 0.3])
-def test_transfer_function_is_pyvistas(spx, opacity):
-    """Same arguments, same colour and opacity functions as pyvista.Plotter.add_volume."""
-    import pyvista
-
+def test_unit_distance_and_convention_default_to_pyvistas(spx):
     import tetvolume
 
-    kwargs = dict(cmap="magma", opacity=opacity, clim=(0.2, 2.0), show_scalar_bar=False)
     pl = _plotter()
-    ours = tetvolume.add_volume(pl, spx, **kwargs)
-    pl.close()
-    pl = pyvista.Plotter(off_screen=True)
-    theirs = pl.add_volume(spx, **kwargs)
-    pl.close()
-    c1, o1 = _tf_samples(ours.prop, 0.2, 2.0)
-    c2, o2 = _tf_samples(theirs.prop, 0.2, 2.0)
-    assert np.allclose(c1, c2) and np.allclose(o1, o2)
-    assert ours.mapper.scalar_range == theirs.mapper.scalar_range == (0.2, 2.0)
-
-
-def test_clim_and_unit_distance(spx):
-    import tetvolume
-    from tetvolume.transfer import default_opacity_unit_distance
-
-    pl = _plotter()
-    a = tetvolume.add_volume(pl, spx, clim=1.5, show_scalar_bar=False)
-    assert a.mapper.scalar_range == (-1.5, 1.5)
-    assert a.prop.GetScalarOpacityUnitDistance() == pytest.approx(default_opacity_unit_distance(spx))
-    b = tetvolume.add_volume(pl, spx, rng=[0.5, 1.0], opacity_unit_distance=0.25,
-                             show_scalar_bar=False)
-    assert b.mapper.scalar_range == (0.5, 1.0)
-    assert b.prop.GetScalarOpacityUnitDistance() == pytest.approx(0.25)
-    c = tetvolume.add_volume(pl, spx, show_scalar_bar=False, opacity_convention="gpu_ray_cast")
-    assert c.mapper.GetOpacityConvention() == c.mapper.GPU_RAY_CAST_OPACITY
+    a = tetvolume.add_volume(pl, spx, show_scalar_bar=False)
+    assert a.prop.GetScalarOpacityUnitDistance() == 1.0  # VTK's, as pyvista leaves it for meshes
     assert a.mapper.GetOpacityConvention() == a.mapper.UNSTRUCTURED_GRID_OPACITY
+    b = tetvolume.add_volume(pl, spx, opacity_unit_distance=0.25, show_scalar_bar=False)
+    assert b.prop.GetScalarOpacityUnitDistance() == pytest.approx(0.25)
     pl.close()
 
 
-def test_multisampling_is_turned_off_with_a_warning(spx):
+@needs_display
+@pytest.mark.parametrize("method", ["raycast", "projection"])
+def test_multisampling_is_kept_and_changes_nothing(spx, method):
+    """pyvista's default MSAA stays on, unwarned, and the volume's picture is the plain one."""
+    import warnings
+
+    import tetvolume
+
+    if method == "projection" and getattr(tetvolume, "vtkGPUCellProjectionMapper", None) is None:
+        pytest.skip("tetvolume.vtkGPUCellProjectionMapper is not in this build yet")
+    images = {}
+    for msaa in (True, False):
+        pl = _plotter()
+        if not msaa:
+            pl.disable_anti_aliasing()
+        samples = pl.render_window.GetMultiSamples()
+        with warnings.catch_warnings(record=True) as record:
+            warnings.simplefilter("always")
+            actor = tetvolume.add_volume(pl, spx, method=method, cmap="viridis", clim=(0.0, 1.5),
+                                         opacity_unit_distance=0.5, show_scalar_bar=False)
+        assert [str(w.message) for w in record if "tetvolume" in str(w.message)] == []
+        assert pl.render_window.GetMultiSamples() == samples
+        images[msaa] = _shoot(pl, SPX_VIEW)
+        _rendered_ok(actor, 12936)
+        if msaa:
+            assert pl.render_window.GetMultiSamples() > 1  # Mesa's llvmpipe: 4 of the 8 asked
+            framebuffer = pl.render_window.GetRenderFramebuffer()
+            assert framebuffer is not None and framebuffer.GetMultiSamples() > 1
+        pl.close()
+    assert images[True].max() > 50
+    assert np.array_equal(images[True], images[False])
+
+
+@needs_display
+def test_msaa_scene_with_pyvista_props_baseline(spx, check_baseline):
+    """Our volume among pyvista's surfaces, labels and bounds, with pyvista's default MSAA."""
     import pyvista
 
     import tetvolume
 
-    pl = pyvista.Plotter(off_screen=True, window_size=SIZE)
-    pl.enable_anti_aliasing("msaa", multi_samples=4)
-    assert pl.render_window.GetMultiSamples() == 4
-    with pytest.warns(UserWarning, match="multisampl"):
-        tetvolume.add_volume(pl, spx, show_scalar_bar=False)
-    assert pl.render_window.GetMultiSamples() == 0
+    pl = _plotter()
+    assert pl.render_window.GetMultiSamples() > 1
+    tetvolume.add_volume(pl, spx, cmap="cool", opacity="linear", clim=(0.0, 2.0),
+                         opacity_unit_distance=0.3, show_scalar_bar=False)
+    pl.add_mesh(pyvista.Sphere(radius=1.2, center=(0.0, 0.0, 0.0)), color="orange")
+    pl.add_mesh(pyvista.Line((-3.0, -3.5, -4.7), (3.0, 3.5, 4.7)), color="white", line_width=3)
+    pl.add_point_labels(np.array([[0.0, 0.0, 4.7]]), ["top"], font_size=12, point_size=6,
+                        text_color="white", shape=None)
+    pl.show_bounds(color="white", font_size=8)
+    img = _shoot(pl, (SPX_VIEW[0], 0.85))
+    assert pl.render_window.GetMultiSamples() > 1
+    check_baseline(img, "python_add_volume_msaa_scene.png")
+    pl.close()
+
+
+@needs_display
+def test_scalar_bar_args_baseline(post, check_baseline):
+    import tetvolume
+
+    pl = _plotter()
+    args = dict(title="Pressure", vertical=True, n_labels=3, color="white", title_font_size=14,
+                label_font_size=12, position_x=0.72, position_y=0.1, width=0.12, height=0.75,
+                fmt="%.1f")
+    actor = tetvolume.add_volume(pl, post, scalars="Pressure", cmap="plasma", opacity="linear",
+                                 opacity_unit_distance=2.0, scalar_bar_args=args)
+    bar = pl.scalar_bars["Pressure"]
+    assert bar.GetNumberOfLabels() == 3 and bar.GetOrientation() == 1
+    img = _shoot(pl, POST_VIEW)
+    check_baseline(img, "python_add_volume_scalar_bar_args.png")
+    pl.remove_scalar_bar()
+    assert_exact(pl.screenshot(return_img=True), pl, actor)
+    pl.close()
+
+
+@needs_display
+def test_log_scale_baseline(spx, check_baseline):
+    """Scalars over two decades: log_scale spreads the colormap over them."""
+    import tetvolume
+
+    values = 10.0 ** np.asarray(spx["scalars"], dtype=float)
+    pl = _plotter()
+    bar = dict(title="10^s", color="white", vertical=True, n_labels=3, fmt="%.0f",
+               position_x=0.78, width=0.1)
+    actor = tetvolume.add_volume(pl, spx, scalars=values, log_scale=True, cmap="viridis",
+                                 opacity=0.3, scalar_bar_args=bar)
+    assert actor.mapper.lookup_table.log_scale
+    img = _shoot(pl, SPX_VIEW)
+    check_baseline(img, "python_add_volume_log_scale.png")
+    pl.remove_scalar_bar()
+    log = pl.screenshot(return_img=True)
+    assert_exact(log, pl, actor)
     pl.close()
     pl = _plotter()
-    pl.disable_anti_aliasing()
-    with warnings.catch_warnings():
-        warnings.simplefilter("error")
-        tetvolume.add_volume(pl, spx, show_scalar_bar=False)
+    linear = tetvolume.add_volume(pl, spx, scalars=values, cmap="viridis", opacity=0.3,
+                                  show_scalar_bar=False)
+    diff = np.abs(_shoot(pl, SPX_VIEW).astype(int) - log).max(axis=2)
+    assert (diff > 10).sum() > 3000  # the log scale shows: 6189 pixels when the baseline was made
+    pl.close()
+    del linear
+
+
+@needs_display
+def test_name_replacement_baseline(spx, post, check_baseline):
+    """A second add_volume with the same name replaces the first (volume and scalar bar)."""
+    import tetvolume
+
+    pl = _plotter()
+    tetvolume.add_volume(pl, post, scalars="Pressure", name="data", cmap="Reds",
+                         scalar_bar_args=dict(title="first", color="white", vertical=True))
+    actor = tetvolume.add_volume(pl, spx, name="data", cmap="viridis", clim=(0.0, 1.5),
+                                 opacity="sigmoid_5",
+                                 scalar_bar_args=dict(title="second", color="white",
+                                                      vertical=True, n_labels=3, fmt="%.1f",
+                                                      position_x=0.74, width=0.1))
+    assert pl.renderer.GetVolumes().GetNumberOfItems() == 1
+    assert list(pl.scalar_bars.keys()) == ["second"]
+    img = _shoot(pl, SPX_VIEW)
+    check_baseline(img, "python_add_volume_name_replaced.png")
+    pl.remove_scalar_bar()
+    assert_exact(pl.screenshot(return_img=True), pl, actor)
+    pl.close()
+
+
+@needs_display
+@pytest.mark.parametrize("method", ["raycast", "projection"])
+def test_opacity_array_baseline(spx, check_baseline, method):
+    """An opacity array interpolated over the colormap: two shells of the field."""
+    import tetvolume
+
+    if method == "projection" and getattr(tetvolume, "vtkGPUCellProjectionMapper", None) is None:
+        pytest.skip("tetvolume.vtkGPUCellProjectionMapper is not in this build yet")
+    pl = _plotter()
+    opacity = np.array([0.0, 0.0, 0.9, 0.0, 0.0, 0.6, 0.0, 0.0])
+    actor = tetvolume.add_volume(pl, spx, method=method, cmap="turbo", opacity=opacity,
+                                 clim=(0.0, 2.2), show_scalar_bar=False)
+    img = _shoot(pl, SPX_VIEW)
+    _rendered_ok(actor, 12936)
+    check_baseline(img, "python_add_volume_opacity_array.png")
+    assert_exact(img, pl, actor, max_error=2 if method == "raycast" else 4)
+    pl.close()
+
+
+@needs_display
+def test_shade_warns_and_changes_nothing(spx):
+    import tetvolume
+
+    images = []
+    for shade in (False, True):
+        pl = _plotter()
+        if shade:
+            with pytest.warns(UserWarning, match="do not shade"):
+                tetvolume.add_volume(pl, spx, shade=True, specular=0.9, show_scalar_bar=False)
+        else:
+            tetvolume.add_volume(pl, spx, show_scalar_bar=False)
+        images.append(_shoot(pl, SPX_VIEW))
+        pl.close()
+    assert np.array_equal(*images)
+
+
+@needs_display
+def test_render_uses_our_mapper_once_shown(spx):
+    """render=True after show(): one render, by our mapper; render=False: none."""
+    import tetvolume
+
+    pl = _plotter()
+    pl.show(auto_close=False)
+    renders = []
+    pl.render_window.AddObserver("EndEvent", lambda *a: renders.append(pl.mapper))
+    tetvolume.add_volume(pl, spx, show_scalar_bar=False, render=False)
+    assert renders == []
+    actor = tetvolume.add_volume(pl, spx, show_scalar_bar=False, reset_camera=False)
+    assert len(renders) == 1 and renders[0] is actor.mapper
+    assert actor.mapper.GetLastPasses() >= 1
     pl.close()
 
 
 def test_errors(spx, monkeypatch):
     import pyvista
+    from pyvista.core.errors import MissingDataError
 
     import tetvolume
     from tetvolume import plotting
@@ -276,10 +445,10 @@ def test_errors(spx, monkeypatch):
         tetvolume.add_volume(pl, pyvista.Sphere())
     with pytest.raises(ValueError, match="no 3D cells"):
         tetvolume.add_volume(pl, pyvista.Sphere().cast_to_unstructured_grid())
-    with pytest.raises(ValueError, match="not present"):
+    with pytest.raises(KeyError, match="not present"):
         tetvolume.add_volume(pl, spx, scalars="nope")
     bare = pyvista.UnstructuredGrid(spx.cells, spx.celltypes, spx.points)
-    with pytest.raises(ValueError, match="No scalars"):
+    with pytest.raises(MissingDataError, match="No scalars"):
         tetvolume.add_volume(pl, bare)
     with pytest.raises(ValueError, match="composite.*maximum"):
         tetvolume.add_volume(pl, spx, blending="additive")
@@ -289,12 +458,14 @@ def test_errors(spx, monkeypatch):
         tetvolume.add_volume(pl, spx, opacity="nope")
     with pytest.raises(ValueError, match="colormap"):
         tetvolume.add_volume(pl, spx, cmap="no_such_colormap")
-    with pytest.raises(TypeError, match="unexpected keyword"):
+    with pytest.raises(TypeError, match="no_such_option"):
         tetvolume.add_volume(pl, spx, no_such_option=1)
     with pytest.raises(TypeError, match="scalars"):
         tetvolume.add_volume(pl, spx, scalar="scalars")
-    with pytest.raises(ValueError, match="match neither"):
+    with pytest.raises(ValueError, match="match"):
         tetvolume.add_volume(pl, spx, scalars=np.zeros(7))
+    with pytest.raises(TypeError, match="takes a pyvista or VTK dataset"):
+        tetvolume.add_volume(pl, "spx.vtk")
     assert pl.renderer.GetVolumes().GetNumberOfItems() == 0  # nothing half-added
 
     # Without the projection mapper: a NotImplementedError that names it.
