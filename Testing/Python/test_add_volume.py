@@ -475,3 +475,30 @@ def test_errors(spx, monkeypatch):
     with pytest.raises(NotImplementedError, match="vtkGPUCellProjectionMapper"):
         tetvolume.add_volume(pl, spx, method="projection")
     pl.close()
+
+
+@needs_display
+@pytest.mark.parametrize("which", ["spx", "post"])
+def test_one_line_switch_gives_pyvistas_picture(spx, post, which):
+    """pl.add_volume(mesh, **kw) and tetvolume.add_volume(pl, mesh, **kw): one picture.
+
+    pyvista's own mapper (vtkUnstructuredGridVolumeRayCastMapper) samples and
+    is speckled where ours integrates exactly, so the bound is what that
+    mapper allows: 43.4 dB (SPX) and 47.5 dB (post) when this was written.
+    """
+    import tetvolume
+    from tetvolume.images import compare
+
+    mesh, kw, view = {
+        "spx": (spx, dict(cmap="viridis", opacity="linear", clim=(0.0, 1.5)), SPX_VIEW),
+        "post": (post, dict(scalars="Pressure", cmap="viridis", opacity="sigmoid",
+                            clim=(0.4, 1.6)), POST_VIEW)}[which]
+    images = []
+    for add in (lambda pl: pl.add_volume(mesh, show_scalar_bar=False, **kw),
+                lambda pl: tetvolume.add_volume(pl, mesh, show_scalar_bar=False, **kw)):
+        pl = _plotter()
+        add(pl)
+        images.append(_shoot(pl, view))
+        pl.close()
+    assert images[1].max() > 50
+    assert compare(images[0], images[1]).psnr >= 40.0
