@@ -6,7 +6,7 @@ Subcommands::
     tetvolume tetrahedralize SURFACE -o MESH.vtu [--quality R] [--max-volume V] [--field F]
     tetvolume compare A.png B.png [--diff D.png]
     tetvolume demo --data DIR --out DIR
-    tetvolume bench ...          (tetvolume/bench.py, when it is there)
+    tetvolume bench ...          (tetvolume/bench/; 'tetvolume bench --help')
 
 Errors in what the user gave (missing files, unknown arrays, unreadable
 formats, input that is not a volume, a bad option value) print one line on
@@ -16,7 +16,6 @@ stderr, ``tetvolume <command>: error: <what is wrong>``, and exit with status
 """
 
 import argparse
-import importlib
 import os
 import sys
 
@@ -178,7 +177,7 @@ def _build_parser():
 
     # bench (arguments are passed through; see _run_bench) -------------------
     sub.add_parser("bench", add_help=False,
-                   help="benchmarks (tetvolume/bench.py; 'tetvolume bench --help' for its options)")
+                   help="benchmarks (tetvolume/bench/; 'tetvolume bench --help' for its options)")
     return parser
 
 
@@ -341,30 +340,13 @@ def _cmd_demo(args):
 # bench
 
 
-def _load_bench():
-    """tetvolume.bench, or None when the module is not there (errors inside it propagate)."""
-    name = f"{__package__}.bench"
-    try:
-        return importlib.import_module(name)
-    except ModuleNotFoundError as e:
-        if e.name == name:
-            return None
-        raise
-
-
 def _run_bench(argv):
     """``tetvolume bench ARGS...``: ``tetvolume.bench.main(ARGS)``, arguments passed through."""
-    bench = _load_bench()
-    if bench is None or not callable(getattr(bench, "main", None)):
-        what = "is not part of this build yet" if bench is None else "has no main(argv)"
-        if any(a in ("-h", "--help") for a in argv):
-            print(f"usage: {PROG} bench [ARGS...]\n\nRuns tetvolume.bench.main(ARGS), the "
-                  f"benchmarks. The benchmark module (tetvolume/bench.py) {what}.")
-            return 0
-        raise TetVolumeError(f"the benchmark module (tetvolume/bench.py) {what}")
+    from .bench import main as bench_main
+
     try:
-        result = bench.main(list(argv))
-    except SystemExit as e:  # an argparse inside bench.main
+        result = bench_main(list(argv))
+    except SystemExit as e:  # the argparse inside bench.main
         code = e.code
         if isinstance(code, str):
             print(code, file=sys.stderr)

@@ -19,8 +19,6 @@ following frame (same camera) are printed.
 import os
 import time
 
-import numpy as np
-
 from .errors import InputError
 
 LOX_FILES = ("lox-post/postxyz.bin", "lox-post/postq.bin")
@@ -65,14 +63,14 @@ def _render_one(data, method, prop, name, size, progress):
 
 
 def side_by_side(panels, path, title=None):
-    """Write panels [(label, image or None)] next to each other with matplotlib (Agg)."""
+    """Write panels [(label, image)] next to each other with matplotlib (Agg)."""
     import matplotlib
 
     matplotlib.use("Agg", force=False)
     import matplotlib.pyplot as plt
 
     n = len(panels)
-    h, w = next(img.shape[:2] for _, img in panels if img is not None)
+    h, w = panels[0][1].shape[:2]
     dpi = 100
     fig, axes = plt.subplots(1, n, figsize=(n * w / dpi, h / dpi + 0.9), dpi=dpi,
                              facecolor="black", squeeze=False)
@@ -82,12 +80,7 @@ def side_by_side(panels, path, title=None):
         ax.set_yticks([])
         for spine in ax.spines.values():
             spine.set_visible(False)
-        if img is None:
-            ax.imshow(np.zeros((h, w, 3), np.uint8))
-            ax.text(0.5, 0.5, "not built yet", color="0.7", ha="center", va="center",
-                    transform=ax.transAxes, fontsize=14)
-        else:
-            ax.imshow(img)
+        ax.imshow(img)
         ax.set_title(label, color="white", fontsize=10)
     if title:
         fig.suptitle(title, color="white", fontsize=11)
@@ -98,7 +91,7 @@ def side_by_side(panels, path, title=None):
 
 
 def run_demo(data_dir, out_dir, size=(512, 512), progress=None):
-    """Render the demo; returns {method: result dict or None when not built}."""
+    """Render the demo; returns {method: result dict}."""
     from . import readers, render, transfer
     from ._vtkutil import ProgressPrinter
     from .images import write_image
@@ -122,12 +115,6 @@ def run_demo(data_dir, out_dir, size=(512, 512), progress=None):
 
     results, panels = {}, []
     for method, filename, label in DEMO_METHODS:
-        if method == "projection" and render.projection_mapper_class() is None:
-            print(f"{label}: not built yet (tetvolume.vtkGPUCellProjectionMapper is missing); "
-                  f"skipped {filename}")
-            results[method] = None
-            panels.append((f"{label}\n(not built yet)", None))
-            continue
         r = _render_one(data, method, prop, name, size, progress)
         path = os.path.join(out_dir, filename)
         write_image(path, r["image"])

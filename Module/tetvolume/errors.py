@@ -14,6 +14,3 @@ class TetVolumeError(RuntimeError):
 class InputError(TetVolumeError, ValueError):
     """The input data cannot be used (missing, unreadable, not volumetric...)."""
 
-
-class NotBuiltError(TetVolumeError, NotImplementedError):
-    """A mapper class (or other part) that this build of TetVolume lacks."""

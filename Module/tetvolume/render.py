@@ -8,12 +8,15 @@ Used by ``tetvolume render`` and ``tetvolume demo``; usable from Python too::
     scene.render()
     rgb = scene.read_rgb()            # (h, w, 3) uint8, top row first
 
-Methods:
+Methods (named as everywhere, see :mod:`tetvolume.mappers`):
 
 - ``raycast``: ``tetvolume.vtkGPUTetraRayCastMapper``
-- ``projection``: ``tetvolume.vtkGPUCellProjectionMapper`` (when built)
+- ``projection``: ``tetvolume.vtkGPUCellProjectionMapper``
 - ``vtk-pt``: VTK's ``vtkProjectedTetrahedraMapper``
 - ``vtk-zsweep``: VTK's ``vtkUnstructuredGridVolumeZSweepMapper``
+
+``render`` draws them with VTK's defaults; the benchmark's set-up of the
+same mappers is :func:`tetvolume.mappers.new_mapper`.
 
 VTK's two need a ``vtkUnstructuredGrid`` of tetrahedra only, so their input is
 split first with ``vtkDataSetTriangleFilter`` (``TetrahedraOnlyOn``); the
@@ -35,34 +38,16 @@ from vtkmodules.vtkCommonDataModel import vtkUnstructuredGrid
 from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindow, vtkVolume
 
 from . import vtkRenderingTetVolume as _wrapped
-from .errors import InputError, NotBuiltError
-
-METHODS = ("raycast", "projection", "vtk-pt", "vtk-zsweep")
-
-
-def projection_mapper_class():
-    """``tetvolume.vtkGPUCellProjectionMapper``, or None when this build lacks it."""
-    return getattr(_wrapped, "vtkGPUCellProjectionMapper", None)
+from .errors import InputError
+from .mappers import RENDER_METHODS as METHODS
+from .mappers import mapper_class as _registry_class
 
 
 def mapper_class(method):
-    """The mapper class for a method name; NotBuiltError for a missing projection mapper."""
-    if method == "raycast":
-        return _wrapped.vtkGPUTetraRayCastMapper
-    if method == "projection":
-        cls = projection_mapper_class()
-        if cls is None:
-            raise NotBuiltError(
-                "method 'projection' needs tetvolume.vtkGPUCellProjectionMapper, which this build "
-                "of TetVolume does not have yet")
-        return cls
-    if method == "vtk-pt":
-        from vtkmodules.vtkRenderingVolume import vtkProjectedTetrahedraMapper
-        return vtkProjectedTetrahedraMapper
-    if method == "vtk-zsweep":
-        from vtkmodules.vtkRenderingVolume import vtkUnstructuredGridVolumeZSweepMapper
-        return vtkUnstructuredGridVolumeZSweepMapper
-    raise InputError(f"unknown method '{method}' (one of {', '.join(METHODS)})")
+    """The mapper class of a ``render`` method (a name of :data:`METHODS`)."""
+    if method not in METHODS:
+        raise InputError(f"unknown method '{method}' (one of {', '.join(METHODS)})")
+    return _registry_class(method)
 
 
 def is_tetvolume_mapper(mapper):

@@ -141,16 +141,10 @@ def test_render_vtu_exodus_and_all_camera_options(run_cli, spx_path, post_path, 
 @needs_display
 @pytest.mark.parametrize("method", ["projection", "vtk-pt", "vtk-zsweep"])
 def test_render_other_methods_agree_with_raycast(run_cli, post_path, tmp_path, method):
-    import tetvolume
     from tetvolume.images import compare
 
     args = ("render", post_path, *SMALL, "--elevation", "-60", "--opacity", "sigmoid_4",
             "--quiet")
-    if method == "projection" and getattr(tetvolume, "vtkGPUCellProjectionMapper", None) is None:
-        one_line_error(run_cli(*args, "-o", tmp_path / "p.png", "--method", method),
-                       "vtkGPUCellProjectionMapper", "not have")
-        pytest.skip("tetvolume.vtkGPUCellProjectionMapper is not in this build yet "
-                    "(the error path was checked)")
     out = ok(run_cli(*args, "-o", tmp_path / f"{method}.png", "--method", method))
     assert stat(out, "tets after tetrahedralization") == "8,750"
     assert stat(out, "method").startswith(method)
@@ -445,29 +439,23 @@ def test_compare_errors(run_cli, tmp_path):
 
 @needs_display
 def test_demo(run_cli, data_dir, tmp_path):
-    import tetvolume
     from tetvolume.images import compare
 
     out_dir = tmp_path / "out"
     out = ok(run_cli("demo", "--data", data_dir, "--out", out_dir, "--size", "128", "128",
                      "--quiet"))
-    has_projection = getattr(tetvolume, "vtkGPUCellProjectionMapper", None) is not None
-    names = ["lox-raycast.png", "lox-vtk-pt.png", "lox-side-by-side.png"]
-    names += ["lox-projection.png"] if has_projection else []
-    for name in names:
+    for name in ["lox-raycast.png", "lox-projection.png", "lox-vtk-pt.png",
+                 "lox-side-by-side.png"]:
         assert (out_dir / name).exists(), name
-    for label in ("vtkGPUTetraRayCastMapper", "VTK vtkProjectedTetrahedraMapper") + (
-            ("vtkGPUCellProjectionMapper",) if has_projection else ()):
+    for label in ("vtkGPUTetraRayCastMapper", "vtkGPUCellProjectionMapper",
+                  "VTK vtkProjectedTetrahedraMapper"):
         line = next(line for line in out.splitlines() if line.startswith(label + ":"))
         assert re.search(r"time to first frame \d+ ms, following frame \d+ ms", line), line
-    if not has_projection:
-        assert "vtkGPUCellProjectionMapper: not built yet" in out
     raycast = read_rgb(out_dir / "lox-raycast.png")
     assert raycast.shape == (128, 128, 3) and raycast.max() > 50
     side = read_rgb(out_dir / "lox-side-by-side.png")
     assert side.shape[1] >= 3 * 128
-    if has_projection:
-        assert compare(out_dir / "lox-projection.png", out_dir / "lox-raycast.png").psnr >= 35.0
+    assert compare(out_dir / "lox-projection.png", out_dir / "lox-raycast.png").psnr >= 35.0
     one_line_error(run_cli("demo", "--data", tmp_path / "nodata", "--out", out_dir),
                    "postxyz.bin: no such file")
 
@@ -479,11 +467,8 @@ def test_demo(run_cli, data_dir, tmp_path):
 def test_bench_subcommand(run_cli, monkeypatch, capsys):
     from tetvolume import cli
 
-    if cli._load_bench() is None:
-        one_line_error(run_cli("bench", "--data", "Data"), "bench", "not part of this build")
-    else:
-        ok(run_cli("bench", "--help"))
-    # With a bench module: the arguments go through untouched, and its status comes back.
+    ok(run_cli("bench", "--help"))
+    # The arguments go through untouched, and the bench's status comes back.
     seen = []
     fake = types.ModuleType("tetvolume.bench")
     fake.main = lambda argv: seen.append(argv) or 3
@@ -505,18 +490,3 @@ def test_internal_errors_are_one_line(monkeypatch, capsys):
     assert cli.main(["compare", "a.png", "b.png"]) == 1
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "internal error: RuntimeError: something broke" in err
-
-
-@needs_display
-def test_demo_without_projection_mapper(data_dir, tmp_path, monkeypatch, capsys):
-    """Before vtkGPUCellProjectionMapper exists the demo says so and still makes its images."""
-    from tetvolume import demo, render
-
-    monkeypatch.setattr(render, "projection_mapper_class", lambda: None)
-    monkeypatch.setattr(demo, "DEMO_METHODS", demo.DEMO_METHODS[:2])  # raycast, projection
-    results = demo.run_demo(str(data_dir), str(tmp_path), size=(64, 64))
-    out = capsys.readouterr().out
-    assert results["projection"] is None and results["raycast"]["tets"] == 513375
-    assert "vtkGPUCellProjectionMapper: not built yet" in out
-    assert (tmp_path / "lox-raycast.png").exists() and (tmp_path / "lox-side-by-side.png").exists()
-    assert not (tmp_path / "lox-projection.png").exists()

@@ -36,23 +36,9 @@ def test_raycast_mapper_is_an_unstructured_grid_volume_mapper():
 def test_projection_mapper_is_an_unstructured_grid_volume_mapper():
     import tetvolume
 
-    cls = getattr(tetvolume, "vtkGPUCellProjectionMapper", None)
-    if cls is None:
-        pytest.skip("tetvolume.vtkGPUCellProjectionMapper is not in this build yet")
+    cls = tetvolume.vtkGPUCellProjectionMapper
     assert issubclass(cls, vtk_volume.vtkUnstructuredGridVolumeMapper)
     assert issubclass(cls, tetvolume.vtkTetVolumeMapper)
-
-
-def test_mapper_class_names_the_missing_projection_mapper(monkeypatch):
-    import tetvolume
-    from tetvolume import render
-    from tetvolume.errors import NotBuiltError
-
-    monkeypatch.delattr(tetvolume.vtkRenderingTetVolume, "vtkGPUCellProjectionMapper",
-                        raising=False)
-    with pytest.raises(NotImplementedError, match="vtkGPUCellProjectionMapper") as info:
-        render.mapper_class("projection")
-    assert isinstance(info.value, NotBuiltError)
 
 
 # ---------------------------------------------------------------------------
