@@ -39,29 +39,36 @@ class VTKMessages:
     def errors(self):
         return [text for _, text in self.messages("ERROR")]
 
+    def warnings(self):
+        return [text for _, text in self.messages("WARNING")]
+
     def first_error(self, default=""):
         errors = self.errors()
         return errors[0] if errors else default
 
 
 @contextlib.contextmanager
-def captured_vtk_messages():
+def captured_vtk_messages(echo=False):
     """Route VTK's error and warning output into a string while the block runs.
 
     Yields a :class:`VTKMessages`; nothing reaches the terminal: VTK 9.1
     sends each vtkErrorMacro/vtkWarningMacro both to the output window and to
-    vtkLogger's stderr sink, so that sink is silenced too.  Both are put back
-    afterwards (the logger to the verbosity cutoff it had).
+    vtkLogger's stderr sink, so that sink is silenced too, unless ``echo``
+    (the benchmark's children keep it, so their logs still show what went
+    wrong when one dies).  Both are put back afterwards (the logger to the
+    verbosity cutoff it had).
     """
     previous = vtkOutputWindow.GetInstance()
     window = vtkStringOutputWindow()
     vtkOutputWindow.SetInstance(window)
     verbosity = vtkLogger.GetCurrentVerbosityCutoff()
-    vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
+    if not echo:
+        vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
     try:
         yield VTKMessages(window)
     finally:
-        vtkLogger.SetStderrVerbosity(verbosity)
+        if not echo:
+            vtkLogger.SetStderrVerbosity(verbosity)
         vtkOutputWindow.SetInstance(previous)
 
 

@@ -1,7 +1,8 @@
 """``tetvolume bench``: the quick benchmark runs to the end and its results.json
 is complete (a row with a status for every mapper and scene, PSNR for every
-successful row, GPU bytes per tet for our mappers).  Timings are never
-asserted: they depend on the machine and its load."""
+successful row, GPU bytes per tet for our mappers); without a display it says
+so once and fails.  Timings are never asserted: they depend on the machine and
+its load."""
 
 import itertools
 import json
@@ -13,7 +14,8 @@ import sys
 import pytest
 from conftest import needs_display
 
-from tetvolume import bench
+from tetvolume import mappers
+from tetvolume.bench import command, measure, report, runner, scenes, worker
 
 STATUSES_OK = {"ok"}
 
@@ -38,9 +40,9 @@ def quick(data_dir, temp_dir):
 
 
 def _quick_scenes():
-    d = bench.QUICK_DEFAULTS
-    return [bench.scene_id(ds, size, cam)
-            for ds in d["datasets"] for size in d["sizes"] for cam in bench.CAMERAS]
+    d = command.QUICK_DEFAULTS
+    return [scenes.scene_id(ds, size, cam)
+            for ds in d["datasets"] for size in d["sizes"] for cam in scenes.CAMERAS]
 
 
 @needs_display
@@ -49,7 +51,7 @@ def test_every_mapper_and_scene_has_a_row(quick):
     rows = results["rows"]
     keys = [(r["mapper"], r["scene"]) for r in rows]
     assert len(keys) == len(set(keys)), "duplicate rows"
-    expected = set(itertools.product(bench.MAPPERS, _quick_scenes()))
+    expected = set(itertools.product(mappers.MAPPERS, _quick_scenes()))
     assert set(keys) == expected
     for r in rows:
         assert isinstance(r.get("status"), str) and r["status"], r
@@ -65,22 +67,22 @@ def test_every_mapper_and_scene_has_a_row(quick):
 @needs_display
 def test_successful_rows_are_complete(quick):
     results, out = quick
-    frames = bench.QUICK_DEFAULTS["frames"]
+    frames = command.QUICK_DEFAULTS["frames"]
     ok = [r for r in results["rows"] if r["status"] == "ok"]
     assert ok
     for r in ok:
         where = f"{r['mapper']} on {r['scene']}"
         acc = r.get("accuracy") or {}
         assert "psnr" in acc, f"no PSNR for {where}: {acc}"
-        assert math.isfinite(acc["psnr"]) and acc["psnr"] > 0, (where, acc)
+        assert acc["psnr"] > 0, (where, acc)  # inf for identical images
         assert 0 <= acc["max_error"] <= 255, (where, acc)
-        assert acc["compared_at"] == min(r["size"], bench.QUICK_DEFAULTS["reference_size"])
+        assert acc["compared_at"] == min(r["size"], command.QUICK_DEFAULTS["reference_size"])
         assert r["first_frame_ms"] is not None, where
         assert r["frame_stats"]["n"] == frames, where
         assert len(r["frame_ms"]) == frames, where
         assert (out / r["image"]).is_file(), where
         assert r["speedup_vs_vtk_pt"] is not None or any(
-            b["mapper"] == bench.BASELINE_MAPPER and b["scene"] == r["scene"]
+            b["mapper"] == report.BASELINE_MAPPER and b["scene"] == r["scene"]
             and b["status"] != "ok" for b in results["rows"]), where
     for ref in results["references"]:
         assert ref["status"] == "ok", ref
@@ -99,12 +101,12 @@ def test_our_mappers_render_and_report_memory(quick):
             assert r["status"] == "ok", r
             assert r["gpu_bytes_per_tet"] > 0, r
             assert r["gpu_bytes"] > 0, r
-            assert r["bytes_uploaded_per_frame"]["n"] == bench.QUICK_DEFAULTS["frames"]
+            assert r["bytes_uploaded_per_frame"]["n"] == command.QUICK_DEFAULTS["frames"]
     # The ray caster is always built.
     assert results["mappers"]["raycast"]["available"]
     # VTK's mappers are not instrumented: n/a, not a made-up number.
     for r in results["rows"]:
-        if not bench.MAPPERS[r["mapper"]]["ours"]:
+        if not mappers.MAPPERS[r["mapper"]].ours:
             assert r.get("gpu_bytes_per_tet") is None
             assert r.get("bytes_uploaded_per_frame") is None
 
@@ -113,7 +115,7 @@ def test_our_mappers_render_and_report_memory(quick):
 def test_sorts_are_graded(quick):
     results, _ = quick
     for r in results["rows"]:
-        if r["status"] != "ok" or r["mapper"] not in ("vtk-pt", "vtk-pt-mpvonc", "cellproj"):
+        if r["status"] != "ok" or r["mapper"] not in ("vtk-pt", "vtk-pt-mpvonc", "projection"):
             continue
         s = r["sort"]
         assert "error" not in s, s
@@ -123,7 +125,7 @@ def test_sorts_are_graded(quick):
             assert s["sort_class"] == "vtkCellCenterDepthSort"
         else:
             assert s["sort_class"] == "vtkMPVONCVisibilitySort"
-            assert s["sort_internal_ms"]["n"] == bench.QUICK_DEFAULTS["frames"]
+            assert s["sort_internal_ms"]["n"] == command.QUICK_DEFAULTS["frames"]
 
 
 @needs_display
@@ -145,7 +147,7 @@ def test_a_crash_or_a_hang_becomes_a_row(data_dir, temp_dir):
     fault = "segv:raycast:tetra-64-parallel,hang:raycast:tetra-64-closeup"
     result = _run_bench(["--data", data_dir, "--out", out, "--datasets", "tetra", "--sizes",
                          "64", "--mappers", "raycast", "--frames", "1", "--timeout", "8",
-                         "--no-plots", "--quiet"], {bench.FAULT_ENV: fault})
+                         "--no-plots", "--quiet"], {worker.FAULT_ENV: fault})
     assert result.returncode == 0, (result.stdout, result.stderr[-3000:])
     with open(out / "results.json") as f:
         rows = {r["camera"]: r for r in json.load(f)["rows"]}
@@ -155,39 +157,162 @@ def test_a_crash_or_a_hang_becomes_a_row(data_dir, temp_dir):
     assert "psnr" in rows["oblique"]["accuracy"]
 
 
+@pytest.mark.skipif(sys.platform != "linux", reason="X displays are a Linux matter here")
+def test_no_display_is_said_once_with_the_fix(data_dir, tmp_path):
+    """With DISPLAY removed the benchmark either renders (a headless window) or
+    stops at once with one line that says how to get a display, and fails:
+    never a row per scene saying "error (X display)"."""
+    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
+    for mode in ([], ["--interleaved"]):
+        out = tmp_path / ("out" + "".join(mode))
+        cmd = [sys.executable, "-m", "tetvolume", "bench", *mode, "--quick", "--data",
+               str(data_dir), "--out", str(out), "--datasets", "tetra", "--mappers", "raycast",
+               "--frames", "1"]
+        result = subprocess.run(cmd, capture_output=True, text=True, timeout=300, env=env)
+        assert "error (X display)" not in result.stdout + result.stderr
+        if result.returncode == 0:  # a window without X: it rendered
+            assert (out / ("interleaved.json" if mode else "results.json")).is_file()
+            continue
+        assert result.returncode == 1, (result.returncode, result.stderr[-2000:])
+        lines = [line for line in result.stderr.splitlines() if "Axes3D" not in line
+                 and "warnings.warn" not in line]
+        assert len(lines) == 1, result.stderr
+        assert lines[0].startswith("tetvolume bench: error: no OpenGL window can be opened: "
+                                   "there is no X display (DISPLAY is not set)"), lines[0]
+        assert "xvfb-run -a" in lines[0] and "--datasets tetra" in lines[0], lines[0]
+        assert not (out / "results.json").exists()
+
+
+def test_a_lost_display_is_one_error(tmp_path):
+    """The display probe: a child that finds no X display (simulated) is one
+    DisplayError naming the fix, whatever DISPLAY says."""
+    r = runner.Runner(str(tmp_path), 60.0, verbose=False)
+    r.env[worker.FAULT_ENV] = "nox:glinfo:glinfo"
+    with pytest.raises(runner.DisplayError, match="xvfb-run -a .*tetvolume bench --quick"):
+        runner.probe_display(r, ["--quick"])
+
+
 # --- no rendering -----------------------------------------------------------------
 
-def test_compare_rgb():
+def _png(path, rgb):
+    from tetvolume.images import write_image
+    write_image(str(path), rgb)
+    return str(path)
+
+
+def test_accuracy_is_images_compare(tmp_path):
     import numpy as np
     a = np.zeros((4, 4, 3), np.uint8)
-    assert bench.compare_rgb(a, a)["psnr"] == 99.0
     b = a.copy()
     b[0, 0, 0] = 255
-    e = bench.compare_rgb(a, b)
-    assert e["max_error"] == 255
-    assert abs(e["psnr"] - 10 * math.log10(48)) < 1e-9
+    same = report.accuracy(_png(tmp_path / "a.png", a), _png(tmp_path / "a2.png", a))
+    assert same == dict(psnr=math.inf, max_error=0.0, rmse=0.0, compared_at=4)
+    e = report.accuracy(_png(tmp_path / "a.png", a), _png(tmp_path / "b.png", b))
+    assert e["max_error"] == 255 and e["compared_at"] == 4
+    assert abs(e["psnr"] - 10 * math.log10(48)) < 1e-5
+    assert abs(e["rmse"] - 255 / math.sqrt(48)) < 1e-4
+
+
+def test_identical_images_print_as_inf():
+    s = measure.summarize([math.inf, 90.0, math.inf])
+    assert (s["median"], s["min"], s["max"], s["q3"]) == (math.inf, 90.0, math.inf, math.inf)
+    assert json.loads(json.dumps(s))["median"] == math.inf  # results.json keeps it
+    row = dict(dataset="tetra", size=64, camera="oblique", mapper="raycast", status="ok",
+               accuracy=dict(psnr=math.inf, max_error=0.0, compared_at=64))
+    line = report.table_rows(dict(rows=[row]), "tetra")[0]
+    assert "| inf |" in line and "99" not in line, line
+    assert report.fmt(math.inf) == "inf" and report.fmt(None) == "n/a"
 
 
 def test_parse_capabilities():
     text = ("OpenGL vendor string:  Mesa/X.org\nOpenGL renderer string:  llvmpipe (LLVM 15)\n"
             "OpenGL version string:  4.5 (Core Profile) Mesa 22.3.6\n")
-    assert bench.parse_capabilities(text) == dict(
+    assert measure.parse_capabilities(text) == dict(
         vendor="Mesa/X.org", renderer="llvmpipe (LLVM 15)",
         version="4.5 (Core Profile) Mesa 22.3.6")
 
 
 def test_summarize():
-    s = bench.summarize([3.0, 1.0, 2.0, None])
+    s = measure.summarize([3.0, 1.0, 2.0, None])
     assert (s["median"], s["min"], s["max"], s["n"]) == (2.0, 1.0, 3.0, 3)
-    assert bench.summarize([])["median"] is None
+    assert (s["q1"], s["q3"]) == (1.5, 2.5)
+    assert measure.summarize([])["median"] is None
 
 
 def test_skip_rules():
-    assert bench._skip_reason("zsweep", "lox", 512, False)
-    assert bench._skip_reason("bunyk", "post", 1024, False)
-    assert bench._skip_reason("bunyk", "post", 512, False) is None
-    assert bench._skip_reason("raycast", "lox", 1024, False) is None
-    assert bench._skip_reason("zsweep", "lox", 1024, True) is None
+    assert scenes.skip_reason("vtk-zsweep", "lox", 512)
+    assert scenes.skip_reason("vtk-bunyk", "post", 1024)
+    assert scenes.skip_reason("vtk-bunyk", "post", 512) is None
+    assert scenes.skip_reason("raycast", "lox", 1024) is None
+    assert scenes.skip_reason("vtk-zsweep", "lox", 1024, no_skip=True) is None
+    assert {rule["mapper"] for rule in scenes.SKIP_RULES} <= set(mappers.MAPPERS)
+
+
+def test_one_naming_of_the_mappers(data_dir):
+    """render's methods are the registry's names; the bench takes those, and
+    its old names on the command line."""
+    from tetvolume import render
+    assert set(render.METHODS) <= set(mappers.MAPPERS)
+    assert list(render.METHODS) == ["raycast", "projection", "vtk-pt", "vtk-zsweep"]
+    for name in render.METHODS:
+        assert render.mapper_class(name) is mappers.mapper_class(name)
+    args = command.build_parser().parse_args(
+        ["--data", str(data_dir), "--quick", "--mappers", "cellproj,zsweep,bunyk,raycast"])
+    assert command.config(args)["mappers"] == ["projection", "vtk-zsweep", "vtk-bunyk",
+                                               "raycast"]
+    args = command.build_parser().parse_args(["--data", str(data_dir), "--mappers", "nosuch"])
+    with pytest.raises(Exception, match="unknown mapper: nosuch .*projection, vtk-pt"):
+        command.config(args)
+
+
+def test_new_mapper_sets_up_what_the_bench_measures():
+    for name, info in mappers.MAPPERS.items():
+        mapper, sort = mappers.new_mapper(name)
+        assert isinstance(mapper, mappers.mapper_class(name)), name
+        if name == "vtk-pt-mpvonc" or name == "projection":
+            assert sort.GetClassName() == "vtkMPVONCVisibilitySort", name
+        elif name == "vtk-pt":
+            assert sort.GetClassName() == "vtkCellCenterDepthSort"
+        else:
+            assert sort is None, name
+        if info.cpu:
+            assert mapper.GetRayIntegrator().GetClassName() == \
+                "vtkUnstructuredGridPartialPreIntegration"
+            assert not mapper.GetAutoAdjustSampleDistances()
+
+
+def test_the_bench_loads_the_tests_datasets(data_dir):
+    """scenes.load_dataset (over tetvolume.readers): tets only, the named array active."""
+    for name in ("post", "tetra", "lox"):
+        data = scenes.load_dataset(str(data_dir), name)
+        assert data.GetNumberOfCells() == scenes.KNOWN_TETS[name]
+        assert data.GetPointData().GetScalars().GetName() == scenes.DATASETS[name]["array"]
+        assert data.IsHomogeneous() and data.GetCellType(0) == 10  # VTK_TETRA
+
+
+def test_no_import_cycle():
+    """Each module of the package imports only modules below it (none imports
+    interleave or command back)."""
+    import ast
+    import tetvolume.bench as pkg
+    folder = os.path.dirname(pkg.__file__)
+    graph = {}
+    for name in os.listdir(folder):
+        if name.endswith(".py"):
+            tree = ast.parse(open(os.path.join(folder, name)).read())
+            graph[name[:-3]] = {(node.module or "").split(".")[0] or
+                                next(a.name for a in node.names)
+                                for node in ast.walk(tree)
+                                if isinstance(node, ast.ImportFrom) and node.level == 1}
+    def reach(start, seen):
+        for dep in graph.get(start, ()):
+            if dep not in seen:
+                seen.add(dep)
+                reach(dep, seen)
+        return seen
+    for mod in graph:
+        if mod not in ("__init__", "__main__"):
+            assert mod not in reach(mod, set()), mod
 
 
 def test_bad_arguments_say_so(data_dir, tmp_path):
@@ -224,15 +349,15 @@ def test_interleaved_times_every_mapper_in_every_scene(data_dir, temp_dir):
     out = temp_dir / "bench-interleaved"
     result = _run_bench(["--interleaved", "--data", data_dir, "--out", out, "--quiet",
                          "--datasets", "post", "--sizes", "64", "--frames", "2",
-                         "--mappers", "raycast,cellproj,vtk-pt,zsweep"], timeout=300)
+                         "--mappers", "raycast,projection,vtk-pt,vtk-zsweep"], timeout=300)
     assert result.returncode == 0, (result.stdout, result.stderr[-3000:])
     with open(out / "interleaved.json") as f:
         results = json.load(f)
-    scenes = [(s["dataset"], s["size"], s["camera"]) for s in results["scenes"]]
-    assert scenes == [("post", 64, c) for c in bench.CAMERAS]
+    done = [(s["dataset"], s["size"], s["camera"]) for s in results["scenes"]]
+    assert done == [("post", 64, c) for c in scenes.CAMERAS]
     for s in results["scenes"]:
         # The CPU mappers are left out (seconds per frame each).
-        assert list(s["mappers"]) == ["raycast", "cellproj", "vtk-pt"]
+        assert list(s["mappers"]) == ["raycast", "projection", "vtk-pt"]
         for m in s["mappers"].values():
             assert len(m["frame_ms"]) == 2 and all(t > 0 for t in m["frame_ms"])
             assert m["median_ms"] > 0 and m["first_ms"] > 0

@@ -17,7 +17,11 @@ import resource
 import time
 from collections import OrderedDict
 
-from . import bench
+from .. import mappers as registry
+from . import window
+from .measure import machine_info, parse_capabilities, summarize
+from .runner import Runner, probe_display
+from .scenes import load_dataset, make_property, set_camera
 
 
 def _cpu_seconds():
@@ -25,15 +29,15 @@ def _cpu_seconds():
     return r.ru_utime + r.ru_stime
 
 
-def run_scene(tv, data, prop, win, ren, mappers, camera, frames, log):
+def run_scene(data, prop, win, ren, mappers, camera, frames, log):
     """One dataset, size and camera: {mapper: {first_ms, frame_ms, cpu_ms}}."""
     from vtkmodules.vtkRenderingCore import vtkVolume
     cam = ren.GetActiveCamera()
     entries = OrderedDict()
     try:
         for name in mappers:
-            mapper, _ = bench._make_mapper(name, tv)
-            if bench.MAPPERS[name]["ours"]:
+            mapper, _ = registry.new_mapper(name)
+            if registry.MAPPERS[name].ours:
                 mapper.CollectStatisticsOff()
             mapper.SetInputData(data)
             vol = vtkVolume()
@@ -44,7 +48,7 @@ def run_scene(tv, data, prop, win, ren, mappers, camera, frames, log):
             entries[name] = dict(volume=vol, mapper=mapper, frame_ms=[], cpu_ms=[])
         # First frames (preparation, uploads), one mapper at a time.
         for name, e in entries.items():
-            bench.set_camera(cam, data, camera)
+            set_camera(cam, data, camera)
             e["volume"].VisibilityOn()
             t0 = time.perf_counter()
             win.Render()
@@ -54,7 +58,7 @@ def run_scene(tv, data, prop, win, ren, mappers, camera, frames, log):
         step = 360.0 / frames
         for f in range(frames):
             for name, e in entries.items():
-                bench.set_camera(cam, data, camera)
+                set_camera(cam, data, camera)
                 cam.Azimuth(step * (f + 1))
                 e["volume"].VisibilityOn()
                 c0 = _cpu_seconds()
@@ -71,8 +75,8 @@ def run_scene(tv, data, prop, win, ren, mappers, camera, frames, log):
             e["mapper"].ReleaseGraphicsResources(win)
     return OrderedDict(
         (name, dict(first_ms=e.get("first_ms"), frame_ms=e["frame_ms"],
-                    median_ms=bench.summarize(e["frame_ms"])["median"],
-                    cpu_median_ms=bench.summarize(e["cpu_ms"])["median"]))
+                    median_ms=summarize(e["frame_ms"])["median"],
+                    cpu_median_ms=summarize(e["cpu_ms"])["median"]))
         for name, e in entries.items())
 
 
@@ -83,7 +87,7 @@ def report(results):
              "", "- Machine: %s" % results["machine_line"],
              "- OpenGL: %s" % results["gl_line"],
              "- %d orbit frames per scene; each orbit position is drawn by every mapper in "
-             "turn, in one process and one window (see tetvolume/interleave.py), so the "
+             "turn, in one process and one window (see tetvolume/bench/interleave.py), so the "
              "ratios compare the mappers under the same load." % results["frames"], "",
              "frame ms: median wall-clock frame time (Render() + WaitForCompletion()); "
              "x VTK PT: speed relative to vtkProjectedTetrahedraMapper with its default sort "
@@ -107,7 +111,6 @@ def report(results):
 def main(args, cfg, argv):
     """Run the interleaved scenes of cfg; writes OUT/INTERLEAVED.md and
     OUT/interleaved.json."""
-    tv = bench._import_vtk_rendering()
     out = os.path.abspath(args.out)
     os.makedirs(out, exist_ok=True)
 
@@ -115,14 +118,18 @@ def main(args, cfg, argv):
         if not args.quiet:
             print(msg, flush=True)
 
-    mappers = [m for m in cfg["mappers"] if m not in bench.CPU_MAPPERS]
+    # A window opened here without a display would abort the process: try one
+    # in a child first, which says how to get a display when there is none.
+    probe_display(Runner(out, cfg["timeout"], verbose=False), argv)
+    window.import_rendering()
+    mappers = [m for m in cfg["mappers"] if not registry.MAPPERS[m].cpu]
     if len(mappers) < len(cfg["mappers"]):
         log("  (the CPU mappers are left out: seconds per frame each)")
-    win, ren = bench._make_window(min(cfg["sizes"]))
+    win, ren = window.open_window(min(cfg["sizes"]))
     win.Render()
     win.WaitForCompletion()
-    gl = bench.parse_capabilities(win.ReportCapabilities())
-    info = bench.machine_info()
+    gl = parse_capabilities(win.ReportCapabilities())
+    info = machine_info()
     results = OrderedDict(
         generated=datetime.datetime.now().astimezone().isoformat(timespec="seconds"),
         command=["tetvolume", "bench"] + list(argv),
@@ -132,13 +139,13 @@ def main(args, cfg, argv):
         gl_line="%s | %s | %s" % (gl.get("vendor"), gl.get("renderer"), gl.get("version")),
         frames=cfg["frames"], scenes=[])
     for name in cfg["datasets"]:
-        data = bench.load_dataset(os.path.abspath(args.data), name)
-        prop = bench.make_property(data, name)
+        data = load_dataset(os.path.abspath(args.data), name)
+        prop = make_property(data, name)
         for size in cfg["sizes"]:
             win.SetSize(size, size)
             for camera in cfg["cameras"]:
                 log("  %s %d %s: %s" % (name, size, camera, ", ".join(mappers)))
-                scene = run_scene(tv, data, prop, win, ren, mappers, camera, cfg["frames"], log)
+                scene = run_scene(data, prop, win, ren, mappers, camera, cfg["frames"], log)
                 results["scenes"].append(
                     OrderedDict(dataset=name, size=size, camera=camera, mappers=scene))
     with open(os.path.join(out, "interleaved.json"), "w") as f:
