@@ -192,6 +192,28 @@ def test_a_lost_display_is_one_error(tmp_path):
         runner.probe_display(r, ["--quick"])
 
 
+@needs_display
+def test_a_display_lost_during_the_run_is_one_error(data_dir, temp_dir):
+    """A child that loses its X display (simulated) is retried twice; then the
+    task's and the later tasks' rows say so and the run ends with one error."""
+    out = temp_dir / "bench-lost-display"
+    result = _run_bench(["--data", data_dir, "--out", out, "--datasets", "tetra", "--sizes",
+                         "64", "--mappers", "raycast,vtk-pt", "--frames", "1", "--no-plots",
+                         "--quiet"], {worker.FAULT_ENV: "nox:raycast:tetra-64-parallel"})
+    assert result.returncode == 1, (result.stdout, result.stderr[-3000:])
+    lines = [line for line in result.stderr.splitlines() if "Axes3D" not in line
+             and "warnings.warn" not in line]
+    assert len(lines) == 1 and "the X display was lost during the run" in lines[0], lines
+    assert "xvfb-run -a" in lines[0], lines[0]
+    with open(out / "results.json") as f:
+        rows = {(r["mapper"], r["camera"]): r["status"] for r in json.load(f)["rows"]}
+    assert rows == {("raycast", "oblique"): "ok", ("raycast", "parallel"): "error (X display)",
+                    ("raycast", "closeup"): "error (X display)",
+                    ("vtk-pt", "oblique"): "error (X display)",
+                    ("vtk-pt", "parallel"): "error (X display)",
+                    ("vtk-pt", "closeup"): "error (X display)"}
+
+
 # --- no rendering -----------------------------------------------------------------
 
 def _png(path, rgb):

@@ -161,7 +161,7 @@ class Runner:
                 self.display_lost = True
                 status, reason = "error (X display)", ("the child lost its X display: "
                                                        "bad X server connection")
-            failed = remaining if w.current is None else [
+            failed = remaining if w.current is None or self.display_lost else [
                 s for s in remaining if s["id"] == w.current]
             if w.current is None:  # before any scene (import, data loading): all fail
                 reason += " (before the scene started)"
