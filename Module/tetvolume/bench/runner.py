@@ -148,7 +148,7 @@ class Runner:
                 events.append(dict(event="warmup_failed", log_tail=tail(log)[-800:]))
                 warmup = False
                 continue
-            status, reason = w.verdict(self)
+            status, reason = w.verdict()
             log_tail = tail(log)
             if not w.timed_out and any(x in log_tail for x in X_FAILURES):
                 # The X server went away (e.g. another xvfb-run on the same display
@@ -236,8 +236,9 @@ class _Watch:
                 return
             time.sleep(0.05)
 
-    def verdict(self, runner):
+    def verdict(self):
         """(status, reason) of a child that ended before finishing its scenes."""
+        runner = self.runner
         if self.timed_out:
             reason = "timeout: no progress for %.0f s" % self.limit
             if self.limit < runner.timeout:
