@@ -202,7 +202,6 @@ def _cmd_render(args):
         raise InputError(f"--zoom {args.zoom}: must be positive")
     if args.unit_distance is not None and args.unit_distance <= 0:
         raise InputError(f"--unit-distance {args.unit_distance}: must be positive")
-    render.mapper_class(args.method)  # fail early when the projection mapper is not built
 
     progress = ProgressPrinter(enabled=not args.quiet)
     data = readers.read_dataset(args.input, args.input2, function=args.function, progress=progress)
