@@ -261,8 +261,7 @@ def add_volume(plotter, *args, method="raycast", opacity_convention=None, compon
         module docstring and :data:`PARAMETERS` for the few that differ).
     method : str
         'raycast' (``tetvolume.vtkGPUTetraRayCastMapper``) or 'projection'
-        (``tetvolume.vtkGPUCellProjectionMapper``; NotBuiltError, a
-        NotImplementedError, when this build lacks it).
+        (``tetvolume.vtkGPUCellProjectionMapper``).
     opacity_convention : str, optional
         'unstructured_grid' or 'gpu_ray_cast'; by default that of the mapper
         pyvista would have used.
@@ -280,7 +279,7 @@ def add_volume(plotter, *args, method="raycast", opacity_convention=None, compon
     if opacity_convention not in (None, *_CONVENTIONS):
         raise ValueError(f"opacity_convention '{opacity_convention}': 'unstructured_grid' or "
                          "'gpu_ray_cast'")
-    cls = _pyvista_mapper_class(method)  # NotBuiltError before any other work
+    cls = _pyvista_mapper_class(method)
     named, extra = _bind(plotter, args, kwargs)
     _refuse(named, extra)
     named["volume"] = _as_dataset(named["volume"])

@@ -22,8 +22,9 @@ VTK's two need a ``vtkUnstructuredGrid`` of tetrahedra only, so their input is
 split first with ``vtkDataSetTriangleFilter`` (``TetrahedraOnlyOn``); the
 TetVolume mappers take any ``vtkDataSet`` and split it themselves.
 
-The render window never uses multisampling: the TetVolume mappers draw
-nothing into a multisampled framebuffer (see ``plotting.py``).
+The render window asks for no multisampling, so that every mapper's picture
+is its own integral, comparable pixel by pixel (the TetVolume mappers draw
+the same picture into a multisampled window).
 """
 
 import time

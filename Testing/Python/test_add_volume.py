@@ -433,12 +433,11 @@ def test_render_uses_our_mapper_once_shown(spx):
     pl.close()
 
 
-def test_errors(spx, monkeypatch):
+def test_errors(spx):
     import pyvista
     from pyvista.core.errors import MissingDataError
 
     import tetvolume
-    from tetvolume import plotting
 
     pl = _plotter()
     with pytest.raises(TypeError, match="not 3D"):
@@ -468,12 +467,6 @@ def test_errors(spx, monkeypatch):
         tetvolume.add_volume(pl, "spx.vtk")
     assert pl.renderer.GetVolumes().GetNumberOfItems() == 0  # nothing half-added
 
-    # Without the projection mapper: a NotImplementedError that names it.
-    monkeypatch.delattr(tetvolume.vtkRenderingTetVolume, "vtkGPUCellProjectionMapper",
-                        raising=False)
-    monkeypatch.setattr(plotting, "_MAPPER_CLASSES", {})
-    with pytest.raises(NotImplementedError, match="vtkGPUCellProjectionMapper"):
-        tetvolume.add_volume(pl, spx, method="projection")
     pl.close()
 
 
