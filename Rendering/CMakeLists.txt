@@ -31,6 +31,7 @@ set(classes
   vtkMPVONCVisibilitySort
   vtkTetBufferTexture
   vtkTetCompositePass
+  vtkTetHeadlessRenderWindow
   vtkTetMesh
   vtkTetMeshBuffers
   vtkTetOpaqueDepth
@@ -43,6 +44,7 @@ set(classes
 # Helpers of one class (GLM in an interface, or GL internals): neither
 # installed nor wrapped.
 set(private_classes
+  vtkTetHeadlessWindowFactory
   vtkTetRayCastEntryMask
   vtkTetScalarMerge
   )
@@ -53,7 +55,9 @@ vtk_module_add_module(TetVolume::RenderingTetVolume
   SOURCES ${tetvolume_shader_sources}
   PRIVATE_HEADERS ${tetvolume_shader_headers}
   )
-vtk_module_link(TetVolume::RenderingTetVolume PRIVATE glm::glm)
+# EGL and OSMesa are opened with dlopen (vtkTetHeadlessRenderWindow): only
+# their headers are needed to build, neither library to run.
+vtk_module_link(TetVolume::RenderingTetVolume PRIVATE glm::glm ${CMAKE_DL_LIBS})
 target_compile_definitions(RenderingTetVolume PRIVATE GLM_FORCE_CTOR_INIT)
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(RenderingTetVolume PRIVATE -Wall -Wextra)

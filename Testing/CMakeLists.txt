@@ -22,6 +22,7 @@ set(tetvolume_cxx_tests
   TestGPUCellProjectionBadInput
   TestGPUCellProjectionLifecycle
   TestGPUCellProjectionProjectedTetrahedra
+  TestTetHeadlessRenderWindow
   )
 set(tetvolume_test_sources)
 foreach (test IN LISTS tetvolume_cxx_tests)
@@ -53,13 +54,46 @@ foreach (test IN LISTS tetvolume_cxx_tests)
     COMMAND TetVolumeCxxTests ${test}
       -D "${TETVOLUME_DATA_DIR}" -V "${TETVOLUME_BASELINE_DIR}/${test}.png"
       -T "${TETVOLUME_TEMP_DIR}" ${${test}_ARGS})
-  if (test MATCHES "GPU|Hostile")
+  if (test MATCHES "GPU|Hostile|Headless")
     set(labels "cxx;gl")
   else ()
     set(labels "cxx")
   endif ()
   set_tests_properties("Cxx.${test}" PROPERTIES TIMEOUT 600 LABELS "${labels}")
 endforeach ()
+
+# The GL tests once more without an X display (DISPLAY unset; `make test`
+# runs these outside xvfb-run), through vtkTetHeadlessRenderWindow: with
+# OSMesa, preloaded ahead of libGL with a glXGetProcAddressARB that hands
+# GLEW OSMesa's functions (Cxx/TetVolumeOSMesaPreload.cxx), and with EGL.
+# Same baselines and bounds.  Not labelled cxx/gl: the sanitizer run keeps
+# to the X window (ASan must come first in the process, before any preload).
+add_library(TetVolumeOSMesaPreload MODULE Cxx/TetVolumeOSMesaPreload.cxx)
+target_link_libraries(TetVolumeOSMesaPreload PRIVATE ${CMAKE_DL_LIBS})
+set(tetvolume_offscreen_tests)
+foreach (test IN LISTS tetvolume_cxx_tests)
+  if (test MATCHES "GPU|Hostile|Headless")
+    list(APPEND tetvolume_offscreen_tests "${test}")
+  endif ()
+endforeach ()
+set(tetvolume_offscreen_osmesa_env
+  "TETVOLUME_HEADLESS=osmesa"
+  "LD_PRELOAD=libOSMesa.so.8:$<TARGET_FILE:TetVolumeOSMesaPreload>")
+set(tetvolume_offscreen_egl_env "TETVOLUME_HEADLESS=egl")
+foreach (platform IN ITEMS OSMesa EGL)
+  string(TOLOWER "${platform}" lower)
+  foreach (test IN LISTS tetvolume_offscreen_tests)
+    add_test(NAME "Offscreen.${platform}.${test}"
+      COMMAND TetVolumeCxxTests ${test}
+        -D "${TETVOLUME_DATA_DIR}" -V "${TETVOLUME_BASELINE_DIR}/${test}.png"
+        -T "${TETVOLUME_TEMP_DIR}/${lower}" ${${test}_ARGS})
+    set_tests_properties("Offscreen.${platform}.${test}" PROPERTIES TIMEOUT 600
+      LABELS "offscreen;${lower}"
+      ENVIRONMENT "${tetvolume_offscreen_${lower}_env}"
+      ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+  endforeach ()
+endforeach ()
+file(MAKE_DIRECTORY "${TETVOLUME_TEMP_DIR}/osmesa" "${TETVOLUME_TEMP_DIR}/egl")
 
 if (TETVOLUME_WRAP_PYTHON)
   set(TETVOLUME_PYTHON_EXECUTABLE "${Python3_EXECUTABLE}" CACHE FILEPATH
