@@ -7,7 +7,9 @@ cd "$(dirname "$0")/.."
 APT_PACKAGES=(
   cmake ninja-build g++ pkg-config
   libvtk9-dev python3-vtk9 python3-dev python3-venv python3-numpy
+  python3-matplotlib python3-pil
   xvfb xauth libglm-dev libtet1.5-dev
+  libegl-dev libegl-mesa0 libosmesa6-dev
   libopenimageio-dev python3-openimageio
   clang-14 libclang-rt-14-dev
 )
@@ -24,10 +26,15 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 # The venv uses Debian's Python (the one VTK 9.1 is built for) and sees its
-# site packages (vtk, numpy, OpenImageIO).  pyvista 0.46.5 is the newest that
-# imports with VTK 9.1; installed without deps so pip never pulls a PyPI vtk.
+# site packages (vtk, numpy, matplotlib, OpenImageIO).  matplotlib is
+# Debian's only: a pip copy in the venv next to Debian's makes every import
+# warn "Unable to import Axes3D ... multiple versions of Matplotlib" (Debian's
+# mpl_toolkits package hides the pip copy's), so an older venv's copy and
+# what pip brought with it are removed (unmix_matplotlib.py).  pyvista
+# 0.46.5 is the newest that imports with VTK 9.1; installed without deps so
+# pip never pulls a PyPI vtk.
 VENV=.venv
-STAMP="$VENV/.tetvolume-setup-4"
+STAMP="$VENV/.tetvolume-setup-5"
 if [ ! -f "$STAMP" ]; then
   [ -x "$VENV/bin/python" ] || /usr/bin/python3 -m venv --system-site-packages "$VENV"
   PIP="$VENV/bin/python -m pip --disable-pip-version-check -q"
@@ -40,8 +47,8 @@ if [ ! -f "$STAMP" ]; then
   echo "debian" > "$site/vtk-9.1.0.dist-info/INSTALLER"
   : > "$site/vtk-9.1.0.dist-info/RECORD"
   $PIP install "pyvista==0.46.5" --no-deps
-  $PIP install "matplotlib>=3.5,<3.9" "pillow" "pooch" "scooby>=0.5.1" "typing-extensions" \
-      "pytest>=7"
+  $VENV/bin/python scripts/unmix_matplotlib.py
+  $PIP install "pooch" "scooby>=0.5.1" "typing-extensions" "pytest>=7"
   $PIP install "tetgen>=0.6,<0.7" --no-deps
   touch "$STAMP"
 fi

@@ -204,6 +204,7 @@ def _cmd_render(args):
     if args.unit_distance is not None and args.unit_distance <= 0:
         raise InputError(f"--unit-distance {args.unit_distance}: must be positive")
     render.mapper_class(args.method)  # fail early when the projection mapper is not built
+    require_opengl()
 
     progress = ProgressPrinter(enabled=not args.quiet)
     data = readers.read_dataset(args.input, args.input2, function=args.function, progress=progress)
@@ -275,6 +276,26 @@ def _describe(data, path, path2=None):
             f"{data.GetNumberOfCells():,} cells")
 
 
+def require_opengl():
+    """Fail in one line, saying what to install, when no OpenGL context can be made.
+
+    Without an X display, vtkRenderWindow() is TetVolume's headless window
+    (EGL or OSMesa, see vtkTetHeadlessRenderWindow); with one, VTK's X window,
+    which needs no check.
+    """
+    from vtkmodules.vtkRenderingCore import vtkRenderWindow
+
+    from . import vtkRenderingTetVolume as wrapped
+
+    window = vtkRenderWindow()
+    if not isinstance(window, wrapped.vtkTetHeadlessRenderWindow):
+        return
+    window.AddObserver("ErrorEvent", lambda *_: None)  # said below, as one line
+    if not window.InitializeContext():
+        raise TetVolumeError(window.GetPlatformError())
+    window.Finalize()
+
+
 # ---------------------------------------------------------------------------
 # tetrahedralize
 
@@ -332,6 +353,7 @@ def _cmd_demo(args):
     from ._vtkutil import ProgressPrinter
     from .demo import run_demo
 
+    require_opengl()
     run_demo(args.data, args.out, size=tuple(args.size),
              progress=ProgressPrinter(enabled=not args.quiet))
     return 0
