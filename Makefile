@@ -28,10 +28,13 @@ build: configure
 	@bash scripts/link-venv.sh $(BUILD)
 
 demo: build
-	@$(XVFB) $(PY) -m tetvolume demo --data Data --out out
+	@$(PY) -m tetvolume demo --data Data --out out
 
+# The suite under Xvfb (VTK's X window), then the offscreen entries with
+# DISPLAY unset and no X server (vtkTetHeadlessRenderWindow: OSMesa, EGL).
 test: build
-	@cd $(BUILD) && $(XVFB) ctest --output-on-failure -j 1
+	@cd $(BUILD) && x=0; $(XVFB) ctest --output-on-failure -j 1 -LE offscreen || x=1; \
+	  env -u DISPLAY ctest --output-on-failure -j 1 -L offscreen || x=1; exit $$x
 
 bench: build
 	@$(XVFB) $(PY) -m tetvolume bench --data Data --out out/bench

@@ -70,19 +70,28 @@ endforeach ()
 # to the X window (ASan must come first in the process, before any preload).
 add_library(TetVolumeOSMesaPreload MODULE Cxx/TetVolumeOSMesaPreload.cxx)
 target_link_libraries(TetVolumeOSMesaPreload PRIVATE ${CMAKE_DL_LIBS})
-set(tetvolume_offscreen_tests)
-foreach (test IN LISTS tetvolume_cxx_tests)
-  if (test MATCHES "GPU|Hostile|Headless")
-    list(APPEND tetvolume_offscreen_tests "${test}")
-  endif ()
-endforeach ()
+# The image tests (baselines) and the window's own run on both; the slower
+# exact-reference tests on OSMesa only, to keep CI's time down.
+set(tetvolume_offscreen_tests
+  TestGPUTetraRayCastMapper
+  TestGPUCellProjectionMapper
+  TestGPUCellProjectionProjectedTetrahedra
+  TestGPUTetraRayCastLifecycle
+  TestGPUCellProjectionLifecycle
+  TestTetHeadlessRenderWindow)
+set(tetvolume_offscreen_osmesa_tests ${tetvolume_offscreen_tests}
+  TestGPUTetraRayCastAccuracy
+  TestGPUCellProjectionAccuracy
+  TestGPUTetraRayCastWatertight
+  TestHostileInput)
+set(tetvolume_offscreen_egl_tests ${tetvolume_offscreen_tests})
 set(tetvolume_offscreen_osmesa_env
   "TETVOLUME_HEADLESS=osmesa"
   "LD_PRELOAD=libOSMesa.so.8:$<TARGET_FILE:TetVolumeOSMesaPreload>")
 set(tetvolume_offscreen_egl_env "TETVOLUME_HEADLESS=egl")
 foreach (platform IN ITEMS OSMesa EGL)
   string(TOLOWER "${platform}" lower)
-  foreach (test IN LISTS tetvolume_offscreen_tests)
+  foreach (test IN LISTS tetvolume_offscreen_${lower}_tests)
     add_test(NAME "Offscreen.${platform}.${test}"
       COMMAND TetVolumeCxxTests ${test}
         -D "${TETVOLUME_DATA_DIR}" -V "${TETVOLUME_BASELINE_DIR}/${test}.png"
@@ -101,8 +110,24 @@ if (TETVOLUME_WRAP_PYTHON)
   add_test(NAME Python.pytest
     COMMAND "${TETVOLUME_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider
       "${CMAKE_CURRENT_SOURCE_DIR}/Python")
+  set(tetvolume_pytest_env
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/${TETVOLUME_PYTHON_DESTINATION}"
+    "TETVOLUME_DATA_DIR=${TETVOLUME_DATA_DIR}"
+    "TETVOLUME_BASELINE_DIR=${TETVOLUME_BASELINE_DIR}"
+    "TETVOLUME_TEMP_DIR=${TETVOLUME_TEMP_DIR}")
   set_tests_properties(Python.pytest PROPERTIES TIMEOUT 1200 LABELS python
-    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${TETVOLUME_PYTHON_DESTINATION};TETVOLUME_DATA_DIR=${TETVOLUME_DATA_DIR};TETVOLUME_BASELINE_DIR=${TETVOLUME_BASELINE_DIR};TETVOLUME_TEMP_DIR=${TETVOLUME_TEMP_DIR}")
+    ENVIRONMENT "${tetvolume_pytest_env}")
+  # The pyvista helper and the CLI's rendering once more with DISPLAY unset
+  # (the headless window through EGL); a context that cannot be made fails
+  # the run instead of skipping its tests.
+  add_test(NAME Offscreen.Python.pytest
+    COMMAND "${TETVOLUME_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+      "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_add_volume.py"
+      "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_cli.py"
+      -k "add_volume or render_spx_png or plot3d_pair or test_demo or without_display or install or stderr")
+  set_tests_properties(Offscreen.Python.pytest PROPERTIES TIMEOUT 1200 LABELS "offscreen;python"
+    ENVIRONMENT "${tetvolume_pytest_env};TETVOLUME_TEST_REQUIRE_OPENGL=1"
+    ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 endif ()
 
 # find_package(TetVolume) from the install tree, in a downstream project.

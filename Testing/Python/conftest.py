@@ -9,8 +9,11 @@ Environment (ctest sets all four; the defaults suit a run from the source tree):
 - ``PYTHONPATH``: the build tree's ``python`` folder (the venv's .pth file
   points there too)
 
-Rendering needs an X display (run under ``xvfb-run``): without ``DISPLAY``
-the rendering tests are skipped, saying so.
+Rendering needs an X display (``xvfb-run``) or, without ``DISPLAY``,
+TetVolume's headless window (EGL or OSMesa, vtkTetHeadlessRenderWindow).
+When neither works the rendering tests are skipped, saying why; with
+``TETVOLUME_TEST_REQUIRE_OPENGL=1`` (ctest's run without a display) that is
+an error instead.
 """
 
 import os
@@ -33,8 +36,26 @@ DATA_DIR = _env_path("TETVOLUME_DATA_DIR", REPO / "Data")
 BASELINE_DIR = _env_path("TETVOLUME_BASELINE_DIR", REPO / "Testing" / "Data" / "Baseline")
 
 HAS_DISPLAY = bool(os.environ.get("DISPLAY")) or sys.platform != "linux"
+
+
+def headless_problem():
+    """'' when TetVolume's headless window makes an OpenGL context here, else why not."""
+    import tetvolume
+
+    window = tetvolume.vtkTetHeadlessRenderWindow()
+    window.AddObserver("ErrorEvent", lambda *_: None)  # reported by the caller
+    problem = "" if window.InitializeContext() else window.GetPlatformError()
+    window.Finalize()
+    return problem
+
+
+_NO_OPENGL = "" if HAS_DISPLAY else headless_problem()
+if _NO_OPENGL and os.environ.get("TETVOLUME_TEST_REQUIRE_OPENGL") == "1":
+    raise pytest.UsageError(f"TETVOLUME_TEST_REQUIRE_OPENGL=1, but {_NO_OPENGL}")
+# Rendering tests: an X display or the headless window.
 needs_display = pytest.mark.skipif(
-    not HAS_DISPLAY, reason="rendering needs an X display: run the tests under xvfb-run")
+    bool(_NO_OPENGL), reason=f"no X display and {_NO_OPENGL}: run the tests under xvfb-run")
+needs_opengl = needs_display
 
 
 @pytest.fixture(scope="session")
@@ -109,14 +130,28 @@ def _read_rgb(path):
     return (np.clip(img[..., :3], 0, 1) * 255 + 0.5).astype(np.uint8)
 
 
+def environment(**changes):
+    """This process's environment with changes (a value of None unsets the variable)."""
+    env = os.environ.copy()
+    for key, value in changes.items():
+        if value is None:
+            env.pop(key, None)
+        else:
+            env[key] = str(value)
+    return env
+
+
 @pytest.fixture(scope="session")
 def run_cli():
-    """run_cli(*args, timeout=...) -> CompletedProcess of ``python -m tetvolume args``."""
+    """run_cli(*args, timeout=..., env={...}) -> CompletedProcess of ``python -m tetvolume args``.
 
-    def run(*args, timeout=300, cwd=None):
+    env: variables to set on top of this process's, None to unset one.
+    """
+
+    def run(*args, timeout=300, cwd=None, env=None):
         cmd = [sys.executable, "-m", "tetvolume", *[str(a) for a in args]]
         return subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, cwd=cwd,
-                              env=os.environ.copy())
+                              env=environment(**(env or {})))
 
     return run
 

@@ -1,12 +1,13 @@
 """The ``tetvolume`` command line, run as ``python -m tetvolume`` in a subprocess."""
 
 import re
+import subprocess
 import sys
 import types
 
 import numpy as np
 import pytest
-from conftest import needs_display
+from conftest import environment, headless_problem, needs_display, needs_opengl
 
 SMALL = ("--size", "160", "160")
 
@@ -520,3 +521,77 @@ def test_demo_without_projection_mapper(data_dir, tmp_path, monkeypatch, capsys)
     assert "vtkGPUCellProjectionMapper: not built yet" in out
     assert (tmp_path / "lox-raycast.png").exists() and (tmp_path / "lox-side-by-side.png").exists()
     assert not (tmp_path / "lox-projection.png").exists()
+
+
+# ---------------------------------------------------------------------------
+# without an X display (vtkTetHeadlessRenderWindow through EGL): these unset
+# DISPLAY themselves, so the run under Xvfb covers them too
+
+NO_DISPLAY = {"DISPLAY": None, "TETVOLUME_HEADLESS": None}
+
+
+@needs_opengl
+def test_render_without_display(run_cli, spx_path, tmp_path, check_baseline):
+    out_png = tmp_path / "spx.png"
+    r = run_cli("render", spx_path, "-o", out_png, *SMALL, "--azimuth", "30", "--elevation", "20",
+                "--zoom", "1.3", "--cmap", "viridis", "--opacity", "linear", "--quiet",
+                env=NO_DISPLAY)
+    ok(r)
+    assert r.stderr == "", r.stderr
+    check_baseline(read_rgb(out_png), "python_cli_render_spx.png")
+
+
+@needs_opengl
+def test_demo_without_display(run_cli, data_dir, tmp_path):
+    r = run_cli("demo", "--data", data_dir, "--out", tmp_path, "--size", "64", "64", "--quiet",
+                env=NO_DISPLAY)
+    ok(r)
+    assert r.stderr == "", r.stderr
+    assert read_rgb(tmp_path / "lox-raycast.png").max() > 50
+
+
+def test_add_volume_without_display(tmp_path, spx_path, check_baseline):
+    """The pyvista helper on an off-screen plotter, in a process without DISPLAY."""
+    script = tmp_path / "add_volume.py"
+    script.write_text(
+        "import sys, pyvista, tetvolume\n"
+        "pl = pyvista.Plotter(off_screen=True, window_size=(200, 200))\n"
+        "pl.background_color = 'black'\n"
+        "pl.disable_anti_aliasing()\n"
+        "tetvolume.add_volume(pl, pyvista.read(sys.argv[1]), cmap='viridis', opacity='linear',\n"
+        "                     clim=(0.0, 1.5), show_scalar_bar=False)\n"
+        "pl.view_vector((1.0, -0.8, 0.5), viewup=(0.0, 0.0, 1.0))\n"
+        "pl.screenshot(sys.argv[2])\n"
+        "print(type(pl.ren_win).__name__, pl.ren_win.GetActivePlatformName())\n")
+    out_png = tmp_path / "spx.png"
+    r = subprocess.run([sys.executable, str(script), str(spx_path), str(out_png)],
+                       capture_output=True, text=True, timeout=300, env=environment(**NO_DISPLAY))
+    assert r.returncode == 0, r.stderr
+    if headless_problem():
+        pytest.skip(f"no headless OpenGL here: {headless_problem()}")
+    assert r.stdout.split()[:2] == ["vtkTetHeadlessRenderWindow", "EGL"], r.stdout
+    check_baseline(read_rgb(out_png), "python_add_volume_raycast_spx.png")
+
+
+def test_no_opengl_says_what_to_install(run_cli, spx_path, tmp_path):
+    """OSMesa asked for without its preload cannot work: one line, no picture, what to do."""
+    r = run_cli("render", spx_path, "-o", tmp_path / "x.png", *SMALL,
+                env={"DISPLAY": None, "TETVOLUME_HEADLESS": "osmesa", "LD_PRELOAD": None})
+    line = one_line_error(r, "no OpenGL without an X display", "OSMesa", "install")
+    assert "apt-get install" in line
+    assert not (tmp_path / "x.png").exists()
+
+
+def test_one_matplotlib():
+    """Debian's matplotlib alone: no "multiple versions of Matplotlib" warning anywhere."""
+    r = subprocess.run([sys.executable, "-W", "error", "-c",
+                        "import matplotlib.pyplot, pyvista; "
+                        "from mpl_toolkits.mplot3d import Axes3D"],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0 and r.stderr == "", r.stderr
+
+
+@pytest.mark.parametrize("args", [["--help"], ["demo", "--help"], ["compare", "--help"]])
+def test_cli_says_nothing_on_stderr(run_cli, args):
+    r = run_cli(*args, env=NO_DISPLAY)
+    assert r.returncode == 0 and r.stderr == "", r.stderr
