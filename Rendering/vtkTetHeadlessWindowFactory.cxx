@@ -20,7 +20,9 @@ vtkObject* CreateHeadlessWindow()
 }
 
 // Opening the display is the only sure test: DISPLAY may name a server that
-// is gone (a closed ssh session, a stopped Xvfb).
+// is gone (a closed ssh session, a stopped Xvfb).  The connection stays open:
+// closing the only client would make an Xvfb without -noreset reset itself
+// just as VTK connects.
 bool XDisplayReachable()
 {
   const char* name = std::getenv("DISPLAY");
@@ -29,20 +31,9 @@ bool XDisplayReachable()
     return false;
   }
   void* x11 = dlopen("libX11.so.6", RTLD_LAZY | RTLD_LOCAL);
-  if (!x11)
-  {
-    return false;
-  }
   using OpenDisplay = void* (*)(const char*);
-  using CloseDisplay = int (*)(void*);
-  auto open = reinterpret_cast<OpenDisplay>(dlsym(x11, "XOpenDisplay"));
-  auto close = reinterpret_cast<CloseDisplay>(dlsym(x11, "XCloseDisplay"));
-  void* display = open && close ? open(name) : nullptr;
-  if (display)
-  {
-    close(display);
-  }
-  dlclose(x11);
+  auto open = x11 ? reinterpret_cast<OpenDisplay>(dlsym(x11, "XOpenDisplay")) : nullptr;
+  static void* display = open ? open(name) : nullptr;
   return display != nullptr;
 }
 
