@@ -22,6 +22,7 @@ set(tetvolume_cxx_tests
   TestGPUCellProjectionBadInput
   TestGPUCellProjectionLifecycle
   TestGPUCellProjectionProjectedTetrahedra
+  TestTetHeadlessRenderWindow
   )
 set(tetvolume_test_sources)
 foreach (test IN LISTS tetvolume_cxx_tests)
@@ -53,7 +54,7 @@ foreach (test IN LISTS tetvolume_cxx_tests)
     COMMAND TetVolumeCxxTests ${test}
       -D "${TETVOLUME_DATA_DIR}" -V "${TETVOLUME_BASELINE_DIR}/${test}.png"
       -T "${TETVOLUME_TEMP_DIR}" ${${test}_ARGS})
-  if (test MATCHES "GPU|Hostile")
+  if (test MATCHES "GPU|Hostile|Headless")
     set(labels "cxx;gl")
   else ()
     set(labels "cxx")
@@ -61,14 +62,72 @@ foreach (test IN LISTS tetvolume_cxx_tests)
   set_tests_properties("Cxx.${test}" PROPERTIES TIMEOUT 600 LABELS "${labels}")
 endforeach ()
 
+# The GL tests once more without an X display (DISPLAY unset; `make test`
+# runs these outside xvfb-run), through vtkTetHeadlessRenderWindow: with
+# OSMesa, preloaded ahead of libGL with a glXGetProcAddressARB that hands
+# GLEW OSMesa's functions (Cxx/TetVolumeOSMesaPreload.cxx), and with EGL.
+# Same baselines and bounds.  Not labelled cxx/gl: the sanitizer run keeps
+# to the X window (ASan must come first in the process, before any preload).
+add_library(TetVolumeOSMesaPreload MODULE Cxx/TetVolumeOSMesaPreload.cxx)
+target_link_libraries(TetVolumeOSMesaPreload PRIVATE ${CMAKE_DL_LIBS})
+# The image tests (baselines) and the window's own run on both; the slower
+# exact-reference tests on OSMesa only, to keep CI's time down.
+set(tetvolume_offscreen_tests
+  TestGPUTetraRayCastMapper
+  TestGPUCellProjectionMapper
+  TestGPUCellProjectionProjectedTetrahedra
+  TestGPUTetraRayCastLifecycle
+  TestGPUCellProjectionLifecycle
+  TestTetHeadlessRenderWindow)
+set(tetvolume_offscreen_osmesa_tests ${tetvolume_offscreen_tests}
+  TestGPUTetraRayCastAccuracy
+  TestGPUCellProjectionAccuracy
+  TestGPUTetraRayCastWatertight
+  TestHostileInput)
+set(tetvolume_offscreen_egl_tests ${tetvolume_offscreen_tests})
+set(tetvolume_offscreen_osmesa_env
+  "TETVOLUME_HEADLESS=osmesa"
+  "LD_PRELOAD=libOSMesa.so.8:$<TARGET_FILE:TetVolumeOSMesaPreload>")
+set(tetvolume_offscreen_egl_env "TETVOLUME_HEADLESS=egl")
+foreach (platform IN ITEMS OSMesa EGL)
+  string(TOLOWER "${platform}" lower)
+  foreach (test IN LISTS tetvolume_offscreen_${lower}_tests)
+    add_test(NAME "Offscreen.${platform}.${test}"
+      COMMAND TetVolumeCxxTests ${test}
+        -D "${TETVOLUME_DATA_DIR}" -V "${TETVOLUME_BASELINE_DIR}/${test}.png"
+        -T "${TETVOLUME_TEMP_DIR}/${lower}" ${${test}_ARGS})
+    set_tests_properties("Offscreen.${platform}.${test}" PROPERTIES TIMEOUT 600
+      LABELS "offscreen;${lower}"
+      ENVIRONMENT "${tetvolume_offscreen_${lower}_env}"
+      ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
+  endforeach ()
+endforeach ()
+file(MAKE_DIRECTORY "${TETVOLUME_TEMP_DIR}/osmesa" "${TETVOLUME_TEMP_DIR}/egl")
+
 if (TETVOLUME_WRAP_PYTHON)
   set(TETVOLUME_PYTHON_EXECUTABLE "${Python3_EXECUTABLE}" CACHE FILEPATH
     "The Python that runs the pytest suite (the project's venv)")
   add_test(NAME Python.pytest
     COMMAND "${TETVOLUME_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider
       "${CMAKE_CURRENT_SOURCE_DIR}/Python")
+  set(tetvolume_pytest_env
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/${TETVOLUME_PYTHON_DESTINATION}"
+    "TETVOLUME_DATA_DIR=${TETVOLUME_DATA_DIR}"
+    "TETVOLUME_BASELINE_DIR=${TETVOLUME_BASELINE_DIR}"
+    "TETVOLUME_TEMP_DIR=${TETVOLUME_TEMP_DIR}")
   set_tests_properties(Python.pytest PROPERTIES TIMEOUT 1200 LABELS python
-    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/${TETVOLUME_PYTHON_DESTINATION};TETVOLUME_DATA_DIR=${TETVOLUME_DATA_DIR};TETVOLUME_BASELINE_DIR=${TETVOLUME_BASELINE_DIR};TETVOLUME_TEMP_DIR=${TETVOLUME_TEMP_DIR}")
+    ENVIRONMENT "${tetvolume_pytest_env}")
+  # The pyvista helper and the CLI's rendering once more with DISPLAY unset
+  # (the headless window through EGL); a context that cannot be made fails
+  # the run instead of skipping its tests.
+  add_test(NAME Offscreen.Python.pytest
+    COMMAND "${TETVOLUME_PYTHON_EXECUTABLE}" -m pytest -q -p no:cacheprovider
+      "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_add_volume.py"
+      "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_cli.py"
+      -k "add_volume or render_spx_png or plot3d_pair or test_demo or without_display or install or stderr")
+  set_tests_properties(Offscreen.Python.pytest PROPERTIES TIMEOUT 1200 LABELS "offscreen;python"
+    ENVIRONMENT "${tetvolume_pytest_env};TETVOLUME_TEST_REQUIRE_OPENGL=1"
+    ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
 endif ()
 
 # find_package(TetVolume) from the install tree, in a downstream project.
