@@ -1,0 +1,166 @@
+#include "vtkTetVolumeRepresentation.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkAlgorithmOutput.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataSet.h"
+#include "vtkGPUCellProjectionMapper.h"
+#include "vtkGPUTetraRayCastMapper.h"
+#include "vtkInformation.h"
+#include "vtkObjectFactory.h"
+#include "vtkPVLODVolume.h"
+#include "vtkPVRenderView.h"
+#include "vtkVolumeProperty.h"
+
+#include <cstring>
+
+vtkStandardNewMacro(vtkTetVolumeRepresentation);
+
+//------------------------------------------------------------------------------
+vtkTetVolumeRepresentation::vtkTetVolumeRepresentation()
+{
+  this->RayCast = vtkGPUTetraRayCastMapper::New();
+  this->CellProjection = vtkGPUCellProjectionMapper::New();
+  this->AddVolumeMapper(RayCastName(), this->RayCast);
+  this->AddVolumeMapper(CellProjectionName(), this->CellProjection);
+  this->SetTetVolumeMapper(RayCastName());
+}
+
+//------------------------------------------------------------------------------
+void vtkTetVolumeRepresentation::SetTetVolumeMapper(const char* name)
+{
+  if (!name || (strcmp(name, RayCastName()) != 0 && strcmp(name, CellProjectionName()) != 0))
+  {
+    vtkErrorMacro("Unknown TetVolume mapper \"" << (name ? name : "(null)") << "\"; use \""
+                                                << RayCastName() << "\" or \""
+                                                << CellProjectionName() << "\".");
+    return;
+  }
+  this->Superclass::SetActiveVolumeMapper(name);
+}
+
+//------------------------------------------------------------------------------
+void vtkTetVolumeRepresentation::SetActiveVolumeMapper(const char* name)
+{
+  if (name && (strcmp(name, RayCastName()) == 0 || strcmp(name, CellProjectionName()) == 0))
+  {
+    this->Superclass::SetActiveVolumeMapper(name);
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkTetVolumeRepresentation::~vtkTetVolumeRepresentation()
+{
+  this->RayCast->Delete();
+  this->CellProjection->Delete();
+}
+
+//------------------------------------------------------------------------------
+int vtkTetVolumeRepresentation::ProcessViewRequest(
+  vtkInformationRequestKey* request_type, vtkInformation* inInfo, vtkInformation* outInfo)
+{
+  if (!this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo))
+  {
+    return 0;
+  }
+  if (request_type == vtkPVView::REQUEST_UPDATE())
+  {
+    // Exact pieces: see the class comment.
+    vtkPVRenderView::SetRedistributionModeToSplitBoundaryCells(inInfo, this);
+  }
+  else if (request_type == vtkPVView::REQUEST_RENDER())
+  {
+    // A rank with no cells (more ranks than pieces, or a kd-tree box
+    // outside the mesh) has nothing to draw; the mappers would call that
+    // bad input.
+    vtkAlgorithmOutput* port = vtkPVRenderView::GetPieceProducer(inInfo, this);
+    vtkDataSet* piece =
+      port ? vtkDataSet::SafeDownCast(port->GetProducer()->GetOutputDataObject(port->GetIndex()))
+           : nullptr;
+    if (!piece || piece->GetNumberOfCells() == 0)
+    {
+      this->Actor->SetMapper(nullptr);
+      return 1;
+    }
+    // ParaView's colour map chooses magnitude or a component of vectors.
+    vtkVolumeProperty* property = this->Property.GetPointer();
+    vtkColorTransferFunction* ctf = property ? property->GetRGBTransferFunction(0) : nullptr;
+    if (ctf && property->GetIndependentComponents())
+    {
+      const bool component = ctf->GetVectorMode() == vtkScalarsToColors::COMPONENT;
+      const int mode = component ? vtkTetVolumeMapper::COMPONENT : vtkTetVolumeMapper::MAGNITUDE;
+      vtkTetVolumeMapper* mappers[] = { this->RayCast, this->CellProjection };
+      for (vtkTetVolumeMapper* mapper : mappers)
+      {
+        mapper->SetVectorMode(mode);
+        mapper->SetVectorComponent(ctf->GetVectorComponent());
+      }
+    }
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkTetVolumeRepresentation::SetTetBlendMode(int mode)
+{
+  this->RayCast->SetBlendMode(mode);
+  this->CellProjection->SetBlendMode(mode);
+  this->MarkModified();
+}
+
+//------------------------------------------------------------------------------
+void vtkTetVolumeRepresentation::SetTetOpacityConvention(int convention)
+{
+  this->RayCast->SetOpacityConvention(convention);
+  this->CellProjection->SetOpacityConvention(convention);
+  this->MarkModified();
+}
+
+//------------------------------------------------------------------------------
+void vtkTetVolumeRepresentation::SetTetMergeDuplicatePoints(bool merge)
+{
+  this->RayCast->SetMergeDuplicatePoints(merge);
+  this->CellProjection->SetMergeDuplicatePoints(merge);
+  this->MarkModified();
+}
+
+//------------------------------------------------------------------------------
+void vtkTetVolumeRepresentation::SetTetOpacityThreshold(double threshold)
+{
+  this->RayCast->SetOpacityThreshold(threshold);
+  this->MarkModified();
+}
+
+//------------------------------------------------------------------------------
+void vtkTetVolumeRepresentation::SetTetMaximumPeels(int peels)
+{
+  this->RayCast->SetMaximumPeels(peels);
+  this->MarkModified();
+}
+
+//------------------------------------------------------------------------------
+void vtkTetVolumeRepresentation::SetTetMaximumStepsPerRay(int steps)
+{
+  this->RayCast->SetMaximumStepsPerRay(steps);
+  this->MarkModified();
+}
+
+//------------------------------------------------------------------------------
+vtkGPUTetraRayCastMapper* vtkTetVolumeRepresentation::GetRayCastMapper()
+{
+  return this->RayCast;
+}
+
+//------------------------------------------------------------------------------
+vtkGPUCellProjectionMapper* vtkTetVolumeRepresentation::GetCellProjectionMapper()
+{
+  return this->CellProjection;
+}
+
+//------------------------------------------------------------------------------
+void vtkTetVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "RayCast: " << this->RayCast << "\n";
+  os << indent << "CellProjection: " << this->CellProjection << "\n";
+}

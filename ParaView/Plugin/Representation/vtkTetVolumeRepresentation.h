@@ -1,0 +1,86 @@
+/**
+ * @class vtkTetVolumeRepresentation
+ * @brief ParaView's Volume representation of unstructured grids with the
+ * TetVolume mappers.
+ *
+ * vtkUnstructuredGridVolumeRepresentation with vtkGPUTetraRayCastMapper
+ * ("TetVolume ray cast") and vtkGPUCellProjectionMapper ("TetVolume cell
+ * projection") registered, and their settings forwarded to both.  The
+ * transfer functions, the scalar array and its association are ParaView's,
+ * set by the superclass.
+ *
+ * In parallel, ParaView redistributes the mesh over the ranks along a
+ * kd-tree and IceT composites the ranks' pictures in the kd-tree's
+ * visibility order.  Cells crossing a kd-tree plane are split at that plane
+ * (vtkRedistributeDataSetFilter's SPLIT_BOUNDARY_CELLS), so each rank holds
+ * exactly the mesh inside its box: the segment of a ray in each box is
+ * integrated exactly, and compositing the boxes in order gives the one-rank
+ * picture (the default, assigning each cell to one rank, leaves cells
+ * sticking out of their box and the order of the pieces along a ray wrong
+ * there).  A rank whose piece is empty draws nothing, silently.
+ */
+#ifndef vtkTetVolumeRepresentation_h
+#define vtkTetVolumeRepresentation_h
+
+#include "vtkRemotingTetVolumeModule.h" // for export macro
+#include "vtkUnstructuredGridVolumeRepresentation.h"
+
+class vtkGPUCellProjectionMapper;
+class vtkGPUTetraRayCastMapper;
+
+class VTKREMOTINGTETVOLUME_EXPORT vtkTetVolumeRepresentation
+  : public vtkUnstructuredGridVolumeRepresentation
+{
+public:
+  static vtkTetVolumeRepresentation* New();
+  vtkTypeMacro(vtkTetVolumeRepresentation, vtkUnstructuredGridVolumeRepresentation);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** The names under which the two mappers are registered. */
+  static const char* RayCastName() { return "TetVolume ray cast"; }
+  static const char* CellProjectionName() { return "TetVolume cell projection"; }
+
+  int ProcessViewRequest(vtkInformationRequestKey* request_type, vtkInformation* inInfo,
+    vtkInformation* outInfo) override;
+
+  /**
+   * The mapper, by one of the two names above.  ParaView's own SelectMapper
+   * property (inherited, "Projected tetra" by default) reaches
+   * SetActiveVolumeMapper too; only our names are taken there, so the
+   * order in which the two properties are pushed does not matter.
+   */
+  void SetTetVolumeMapper(const char* name);
+  void SetActiveVolumeMapper(const char* name) override;
+
+  ///@{
+  /** Forwarded to both mappers (vtkUnstructuredGridVolumeMapper::BlendMode). */
+  void SetTetBlendMode(int mode);
+  /** Forwarded to both mappers (vtkTetVolumeMapper::OpacityConvention). */
+  void SetTetOpacityConvention(int convention);
+  /** Forwarded to both mappers (vtkTetVolumeMapper::MergeDuplicatePoints). */
+  void SetTetMergeDuplicatePoints(bool merge);
+  ///@}
+
+  ///@{
+  /** Forwarded to the ray caster. */
+  void SetTetOpacityThreshold(double threshold);
+  void SetTetMaximumPeels(int peels);
+  void SetTetMaximumStepsPerRay(int steps);
+  ///@}
+
+  vtkGPUTetraRayCastMapper* GetRayCastMapper();
+  vtkGPUCellProjectionMapper* GetCellProjectionMapper();
+
+protected:
+  vtkTetVolumeRepresentation();
+  ~vtkTetVolumeRepresentation() override;
+
+private:
+  vtkTetVolumeRepresentation(const vtkTetVolumeRepresentation&) = delete;
+  void operator=(const vtkTetVolumeRepresentation&) = delete;
+
+  vtkGPUTetraRayCastMapper* RayCast;
+  vtkGPUCellProjectionMapper* CellProjection;
+};
+
+#endif

@@ -1,0 +1,104 @@
+"""Render a mesh with the TetVolume plugin in pvbatch / pvpython.
+
+pvbatch pv_render.py --plugin TetVolume.so --mesh mesh.vtu --scalars NAME
+    --mapper raycast --cameras oblique,parallel --size 128 --out DIR
+    [--connect HOST:PORT]
+
+Writes DIR/<mapper>-<camera>.png and DIR/<mapper>-<camera>.json (the camera
+as ParaView used it, clipping range included, for the reference), and
+DIR/pieces.json (cells per rank after ParaView's redistribution).
+"""
+import argparse
+import json
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import tvscene  # noqa: E402
+
+from paraview import servermanager  # noqa: E402
+from paraview.simple import *  # noqa: E402,F401,F403
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--plugin", required=True)
+    ap.add_argument("--mesh", required=True)
+    ap.add_argument("--scalars", required=True)
+    ap.add_argument("--association", default="POINTS")
+    ap.add_argument("--mapper", default="raycast", choices=sorted(tvscene.MAPPERS))
+    ap.add_argument("--cameras", default="oblique")
+    ap.add_argument("--size", type=int, default=128)
+    ap.add_argument("--opacity-threshold", type=float, default=1.0)
+    ap.add_argument("--blend", default="Composite")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--connect", default="")
+    args = ap.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+
+    if args.connect:
+        host, port = args.connect.rsplit(":", 1)
+        Connect(host, int(port))
+    # remote=True loads it where the data is rendered (the server when
+    # connected, every rank of pvbatch), and on the client too.
+    LoadPlugin(args.plugin, remote=bool(args.connect), ns=globals())
+    if args.connect:
+        LoadPlugin(args.plugin, remote=False, ns=globals())
+
+    reader = XMLUnstructuredGridReader(FileName=[args.mesh])
+    reader.UpdatePipeline()
+    info = reader.GetDataInformation()
+    bounds = info.GetBounds()
+    arr = (reader.PointData if args.association == "POINTS" else reader.CellData)[args.scalars]
+    rng = arr.GetRange()
+    length = sum((bounds[2 * i + 1] - bounds[2 * i]) ** 2 for i in range(3)) ** 0.5
+    tf = tvscene.transfer_function(rng, length)
+
+    view = CreateView("RenderView")
+    view.ViewSize = [args.size, args.size]
+    view.OrientationAxesVisibility = 0
+    view.UseColorPaletteForBackground = 0
+    view.Background = [0.0, 0.0, 0.0]
+    view.EnableRenderOnInteraction = 0
+
+    disp = Show(reader, view)
+    disp.SetRepresentationType("TetVolume")
+    ColorBy(disp, (args.association, args.scalars))
+    lut = GetColorTransferFunction(args.scalars)
+    lut.AutomaticRescaleRangeMode = "Never"
+    lut.ColorSpace = "RGB"
+    lut.Discretize = 0
+    lut.RGBPoints = [v for node in tf["color"] for v in node]
+    pwf = GetOpacityTransferFunction(args.scalars)
+    pwf.Points = [v for x, a in tf["opacity"] for v in (x, a, 0.5, 0.0)]
+    disp.ScalarOpacityUnitDistance = tf["unit_distance"]
+    disp.TetVolumeMapper = tvscene.MAPPERS[args.mapper]
+    disp.TetVolumeOpacityThreshold = args.opacity_threshold
+    disp.TetVolumeBlendMode = args.blend
+
+    for kind in args.cameras.split(","):
+        cam = tvscene.camera(bounds, kind)
+        view.CameraPosition = cam["position"]
+        view.CameraFocalPoint = cam["focal_point"]
+        view.CameraViewUp = cam["view_up"]
+        view.CameraViewAngle = cam["view_angle"]
+        view.CameraParallelProjection = 1 if cam["parallel"] else 0
+        view.CameraParallelScale = cam["parallel_scale"]
+        Render(view)
+        stem = os.path.join(args.out, "%s-%s" % (args.mapper, kind))
+        SaveScreenshot(stem + ".png", view, ImageResolution=[args.size, args.size],
+                       TransparentBackground=0)
+        vcam = view.GetActiveCamera()
+        cam["clipping_range"] = list(vcam.GetClippingRange())
+        cam["position"] = list(vcam.GetPosition())
+        cam["focal_point"] = list(vcam.GetFocalPoint())
+        cam["view_up"] = list(vcam.GetViewUp())
+        cam.update(size=args.size, transfer_function=tf, scalars=args.scalars,
+                   association=args.association, blend=args.blend)
+        with open(stem + ".json", "w") as f:
+            json.dump(cam, f, indent=1)
+    print("pv_render: wrote %s" % args.out)
+
+
+if __name__ == "__main__":
+    main()
