@@ -14,7 +14,7 @@ from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
 def main():
     data_dir, out = sys.argv[1], sys.argv[2]
     os.makedirs(out, exist_ok=True)
-    for name in ("lox", "bluntfin"):
+    for name in sys.argv[3:] or ("lox", "bluntfin"):
         path = os.path.join(out, name + ".vtu")
         if os.path.exists(path):
             continue

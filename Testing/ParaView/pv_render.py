@@ -60,6 +60,11 @@ def main():
     view.UseColorPaletteForBackground = 0
     view.Background = [0.0, 0.0, 0.0]
     view.EnableRenderOnInteraction = 0
+    # Exact pictures: no FXAA (on by default in ParaView's settings; it
+    # smooths edges of the composited image) and no lossy image compression
+    # between server and client (LZ4 at quality 3 reduces the colours).
+    view.UseFXAA = 0
+    view.CompressorConfig = "NULL"
 
     disp = Show(reader, view)
     disp.SetRepresentationType("TetVolume")
@@ -97,6 +102,18 @@ def main():
                    association=args.association, blend=args.blend)
         with open(stem + ".json", "w") as f:
             json.dump(cam, f, indent=1)
+    # Rank 0's piece, as its mapper got it (pvbatch runs the script there).
+    rep = None if args.connect else disp.GetClientSideObject().GetActiveRepresentation()
+    piece = rep.GetActiveVolumeMapper().GetInputDataObject(0, 0) if rep else None
+    if piece is not None:
+        from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
+        types = {}
+        for c in range(piece.GetNumberOfCells()):
+            t = piece.GetCellType(c)
+            types[t] = types.get(t, 0) + 1
+        ghosts = piece.GetCellData().GetArray("vtkGhostType")
+        print("pv_render: rank 0 piece: %d cells, types %s, ghost array %s, bounds %s"
+              % (piece.GetNumberOfCells(), types, ghosts is not None, piece.GetBounds()))
     print("pv_render: wrote %s" % args.out)
 
 

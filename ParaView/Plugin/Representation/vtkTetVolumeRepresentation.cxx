@@ -13,6 +13,7 @@
 #include "vtkVolumeProperty.h"
 
 #include <cstring>
+#include <cstdlib>
 
 vtkStandardNewMacro(vtkTetVolumeRepresentation);
 
@@ -36,7 +37,11 @@ void vtkTetVolumeRepresentation::SetTetVolumeMapper(const char* name)
                                                 << CellProjectionName() << "\".");
     return;
   }
-  this->Superclass::SetActiveVolumeMapper(name);
+  if (this->ActiveMapperName != name)
+  {
+    this->ActiveMapperName = name;
+    this->Superclass::SetActiveVolumeMapper(name);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -44,7 +49,7 @@ void vtkTetVolumeRepresentation::SetActiveVolumeMapper(const char* name)
 {
   if (name && (strcmp(name, RayCastName()) == 0 || strcmp(name, CellProjectionName()) == 0))
   {
-    this->Superclass::SetActiveVolumeMapper(name);
+    this->SetTetVolumeMapper(name);
   }
 }
 
@@ -66,6 +71,9 @@ int vtkTetVolumeRepresentation::ProcessViewRequest(
   if (request_type == vtkPVView::REQUEST_UPDATE())
   {
     // Exact pieces: see the class comment.
+    if (getenv("TVX_ONE"))
+    vtkPVRenderView::SetRedistributionModeToUniquelyAssignBoundaryCells(inInfo, this);
+    else
     vtkPVRenderView::SetRedistributionModeToSplitBoundaryCells(inInfo, this);
   }
   else if (request_type == vtkPVView::REQUEST_RENDER())
@@ -105,7 +113,6 @@ void vtkTetVolumeRepresentation::SetTetBlendMode(int mode)
 {
   this->RayCast->SetBlendMode(mode);
   this->CellProjection->SetBlendMode(mode);
-  this->MarkModified();
 }
 
 //------------------------------------------------------------------------------
@@ -113,7 +120,6 @@ void vtkTetVolumeRepresentation::SetTetOpacityConvention(int convention)
 {
   this->RayCast->SetOpacityConvention(convention);
   this->CellProjection->SetOpacityConvention(convention);
-  this->MarkModified();
 }
 
 //------------------------------------------------------------------------------
@@ -121,28 +127,24 @@ void vtkTetVolumeRepresentation::SetTetMergeDuplicatePoints(bool merge)
 {
   this->RayCast->SetMergeDuplicatePoints(merge);
   this->CellProjection->SetMergeDuplicatePoints(merge);
-  this->MarkModified();
 }
 
 //------------------------------------------------------------------------------
 void vtkTetVolumeRepresentation::SetTetOpacityThreshold(double threshold)
 {
   this->RayCast->SetOpacityThreshold(threshold);
-  this->MarkModified();
 }
 
 //------------------------------------------------------------------------------
 void vtkTetVolumeRepresentation::SetTetMaximumPeels(int peels)
 {
   this->RayCast->SetMaximumPeels(peels);
-  this->MarkModified();
 }
 
 //------------------------------------------------------------------------------
 void vtkTetVolumeRepresentation::SetTetMaximumStepsPerRay(int steps)
 {
   this->RayCast->SetMaximumStepsPerRay(steps);
-  this->MarkModified();
 }
 
 //------------------------------------------------------------------------------

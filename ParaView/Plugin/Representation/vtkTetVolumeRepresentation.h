@@ -25,6 +25,8 @@
 #include "vtkRemotingTetVolumeModule.h" // for export macro
 #include "vtkUnstructuredGridVolumeRepresentation.h"
 
+#include <string> // for std::string
+
 class vtkGPUCellProjectionMapper;
 class vtkGPUTetraRayCastMapper;
 
@@ -53,6 +55,11 @@ public:
   void SetActiveVolumeMapper(const char* name) override;
 
   ///@{
+  /**
+   * Mapper settings change the picture, not the data, so they do not make
+   * the representation execute again (in parallel that would redistribute
+   * the mesh again).
+   */
   /** Forwarded to both mappers (vtkUnstructuredGridVolumeMapper::BlendMode). */
   void SetTetBlendMode(int mode);
   /** Forwarded to both mappers (vtkTetVolumeMapper::OpacityConvention). */
@@ -79,6 +86,7 @@ private:
   vtkTetVolumeRepresentation(const vtkTetVolumeRepresentation&) = delete;
   void operator=(const vtkTetVolumeRepresentation&) = delete;
 
+  std::string ActiveMapperName;
   vtkGPUTetraRayCastMapper* RayCast;
   vtkGPUCellProjectionMapper* CellProjection;
 };
