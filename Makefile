@@ -8,7 +8,7 @@ XVFB      := xvfb-run -a -s '-screen 0 1280x1024x24 -noreset'
 export MESA_SHADER_CACHE_DIR := $(CURDIR)/$(BUILD)/mesa-shader-cache
 export MPLCONFIGDIR          := $(CURDIR)/$(BUILD)/mplconfig
 
-.PHONY: all setup configure build demo test bench test-sanitize fuzz clean
+.PHONY: all setup configure build demo test bench test-sanitize fuzz clean paraview test-paraview
 
 all: build
 
@@ -32,6 +32,25 @@ demo: build
 
 test: build
 	@cd $(BUILD) && $(XVFB) ctest --output-on-failure -j 1
+	@$(MAKE) --no-print-directory test-paraview
+
+# The ParaView plugin (ParaView/), built against ParaView 5.11's own VTK 9.2
+# into build-paraview/build; scripts/setup-paraview.sh installs ParaView and
+# writes build-paraview/pv-run, which runs ParaView's tools with its Python
+# half in place (see there).  The tests need the 9.1 build's Python for the
+# exact reference, hence `build` first.
+PV_BUILD := build-paraview
+paraview: build
+	@bash scripts/setup-paraview.sh $(PV_BUILD)
+	@test -f $(PV_BUILD)/build/build.ninja || $(PV_BUILD)/pv-run cmake -S ParaView \
+	  -B $(PV_BUILD)/build -G Ninja -DCMAKE_BUILD_TYPE=Release \
+	  -DPython3_EXECUTABLE=/usr/bin/python3 -DTETVOLUME_TEST_PYTHON=$(PY) \
+	  -DTETVOLUME_DATA_DIR=$(CURDIR)/Data
+	@$(PV_BUILD)/pv-run cmake --build $(PV_BUILD)/build -j $(JOBS)
+
+# Each test starts its own Xvfb servers (run_case.py), so no xvfb-run here.
+test-paraview: paraview
+	@cd $(PV_BUILD)/build && ctest --output-on-failure -j 1
 
 bench: build
 	@$(XVFB) $(PY) -m tetvolume bench --data Data --out out/bench
@@ -62,4 +81,4 @@ fuzz: build
 	@bash Testing/Fuzz/run-fuzzer.sh $(CURDIR)/$(BUILD)/fuzz 200000
 
 clean:
-	rm -rf $(BUILD) $(SANITIZE_BUILD) out
+	rm -rf $(BUILD) $(SANITIZE_BUILD) $(PV_BUILD) out

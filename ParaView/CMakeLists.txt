@@ -36,3 +36,16 @@ paraview_plugin_build(
   PLUGINS_FILE_NAME        "tetvolume.plugins.xml"
   # The XML documentation step needs Qt5's help tools.
   DISABLE_XML_DOCUMENTATION ON)
+
+# The plugin's tests (Testing/ParaView): pvbatch on 1 and 2 ranks, pvserver,
+# bad input; they need our VTK 9.1 build's Python for the exact reference.
+option(TETVOLUME_PARAVIEW_TESTING "Add the ParaView plugin's tests" ON)
+if (TETVOLUME_PARAVIEW_TESTING)
+  set(TETVOLUME_TEST_PYTHON "" CACHE FILEPATH "Python with the tetvolume package of the VTK 9.1 build")
+  set(TETVOLUME_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../Data" CACHE PATH "The datasets")
+  if (NOT TETVOLUME_TEST_PYTHON)
+    message(FATAL_ERROR "TETVOLUME_TEST_PYTHON is not set (the Makefile's .venv/bin/python)")
+  endif ()
+  enable_testing()
+  add_subdirectory("${CMAKE_CURRENT_SOURCE_DIR}/../Testing/ParaView" Testing)
+endif ()

@@ -98,8 +98,9 @@ class Case:
         run([sys.executable, os.path.join(HERE, "reference.py"), "--mesh", self.mesh,
              "--camera", camera_json, "--out", png], 600).check_returncode()
 
-    def check(self, a, b, what, failures):
-        r = compare.compare(a, b, self.a.tolerance)
+    def check(self, a, b, what, failures, tolerance=None):
+        tolerance = self.a.tolerance if tolerance is None else tolerance
+        r = compare.compare(a, b, tolerance)
         if "reason" in r:
             failures.append("%s: %s" % (what, r["reason"]))
             return
@@ -108,12 +109,12 @@ class Case:
         import numpy as np
         Image.fromarray(np.clip(r["diff"] * 16, 0, 255).astype(np.uint8)).save(compare_image)
         log("%s: worst %d/255, %d pixels over %d/255 (%d lit)"
-            % (what, r["worst"], r["over"], self.a.tolerance, r["lit"]))
+            % (what, r["worst"], r["over"], tolerance, r["lit"]))
         if r["lit"] < self.a.size * self.a.size // 20:
             failures.append("%s: only %d lit pixels" % (what, r["lit"]))
         if not r["ok"]:
             failures.append("%s: worst %d/255 at %d pixels over %d/255"
-                            % (what, r["worst"], r["over"], self.a.tolerance))
+                            % (what, r["worst"], r["over"], tolerance))
 
     def serial(self):
         out = os.path.join(self.out, "render")
@@ -123,7 +124,8 @@ class Case:
             stem = os.path.join(out, "%s-%s" % (self.a.mapper, cam))
             ref = stem + "-reference.png"
             self.reference(stem + ".json", ref)
-            self.check(stem + ".png", ref, "reference %s" % cam, failures)
+            self.check(stem + ".png", ref, "reference %s" % cam, failures,
+                       self.a.reference_tolerance)
             name = "ParaView-%s-%s-%s-%d.png" % (self.a.mesh, self.a.mapper, cam, self.a.size)
             base = os.path.join(self.a.baselines, name)
             if os.path.exists(base):
@@ -157,7 +159,8 @@ class Case:
             stem = os.path.join(out, "%s-%s" % (self.a.mapper, cam))
             ref = stem + "-reference.png"
             self.reference(stem + ".json", ref)
-            self.check(stem + ".png", ref, "reference %s" % cam, failures)
+            self.check(stem + ".png", ref, "reference %s" % cam, failures,
+                       self.a.reference_tolerance)
         return failures
 
     def badinput(self):
@@ -179,9 +182,11 @@ class Case:
                 hits = text.count(expected)
                 if hits == 0:
                     failures.append("%s: no message %r" % (name, expected))
-                elif hits > self.a.ranks:
-                    failures.append("%s: %r said %d times (more than once per rank)"
-                                    % (name, expected, hits))
+                elif hits > 2 * self.a.ranks:
+                    failures.append("%s: %r said %d times (more than once per mapper "
+                                    "and rank)" % (name, expected, hits))
+            elif " ERR| " in text:
+                failures.append("%s: an error where none was expected" % name)
             if "bad_input: done" not in text:
                 failures.append("%s: the script did not finish" % name)
         return failures
@@ -206,7 +211,10 @@ def main():
     ap.add_argument("--cameras", default="oblique,parallel,closeup,inside")
     ap.add_argument("--size", type=int, default=128)
     ap.add_argument("--ranks", type=int, default=1)
-    ap.add_argument("--tolerance", type=int, default=2)
+    ap.add_argument("--tolerance", type=int, default=2,
+                    help="between ParaView pictures (baselines, 1 vs N ranks)")
+    ap.add_argument("--reference-tolerance", type=int, default=2,
+                    help="against the exact reference")
     ap.add_argument("--timeout", type=int, default=400)
     args = ap.parse_args()
     t0 = time.time()

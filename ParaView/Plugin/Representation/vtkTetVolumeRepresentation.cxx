@@ -7,13 +7,14 @@
 #include "vtkGPUCellProjectionMapper.h"
 #include "vtkGPUTetraRayCastMapper.h"
 #include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVLODVolume.h"
 #include "vtkPVRenderView.h"
+#include "vtkRenderWindow.h"
 #include "vtkVolumeProperty.h"
 
 #include <cstring>
-#include <cstdlib>
 
 vtkStandardNewMacro(vtkTetVolumeRepresentation);
 
@@ -39,9 +40,32 @@ void vtkTetVolumeRepresentation::SetTetVolumeMapper(const char* name)
   }
   if (this->ActiveMapperName != name)
   {
+    // The mapper left behind gives its GL objects back now, while the
+    // view's window is current-able; left to its destructor, they would be
+    // released after ParaView closed the window (GLXBadContext at exit).
+    this->ReleaseMapperResources();
     this->ActiveMapperName = name;
     this->Superclass::SetActiveVolumeMapper(name);
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkTetVolumeRepresentation::ReleaseMapperResources()
+{
+  vtkPVRenderView* view = vtkPVRenderView::SafeDownCast(this->GetView());
+  vtkRenderWindow* window = view ? view->GetRenderWindow() : nullptr;
+  if (window)
+  {
+    this->RayCast->ReleaseGraphicsResources(window);
+    this->CellProjection->ReleaseGraphicsResources(window);
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkTetVolumeRepresentation::RemoveFromView(vtkView* view)
+{
+  this->ReleaseMapperResources();
+  return this->Superclass::RemoveFromView(view);
 }
 
 //------------------------------------------------------------------------------
@@ -71,9 +95,6 @@ int vtkTetVolumeRepresentation::ProcessViewRequest(
   if (request_type == vtkPVView::REQUEST_UPDATE())
   {
     // Exact pieces: see the class comment.
-    if (getenv("TVX_ONE"))
-    vtkPVRenderView::SetRedistributionModeToUniquelyAssignBoundaryCells(inInfo, this);
-    else
     vtkPVRenderView::SetRedistributionModeToSplitBoundaryCells(inInfo, this);
   }
   else if (request_type == vtkPVView::REQUEST_RENDER())

@@ -56,15 +56,13 @@ public:
 
   ///@{
   /**
-   * Mapper settings change the picture, not the data, so they do not make
-   * the representation execute again (in parallel that would redistribute
-   * the mesh again).
+   * Forwarded to both mappers: BlendMode (composite 0, maximum intensity
+   * 1), OpacityConvention, MergeDuplicatePoints.  Mapper settings change the
+   * picture, not the data, so they do not make the representation execute
+   * again (in parallel that would redistribute the mesh again).
    */
-  /** Forwarded to both mappers (vtkUnstructuredGridVolumeMapper::BlendMode). */
   void SetTetBlendMode(int mode);
-  /** Forwarded to both mappers (vtkTetVolumeMapper::OpacityConvention). */
   void SetTetOpacityConvention(int convention);
-  /** Forwarded to both mappers (vtkTetVolumeMapper::MergeDuplicatePoints). */
   void SetTetMergeDuplicatePoints(bool merge);
   ///@}
 
@@ -82,9 +80,14 @@ protected:
   vtkTetVolumeRepresentation();
   ~vtkTetVolumeRepresentation() override;
 
+  /** Gives the mappers' GL objects back while the view's window lives. */
+  bool RemoveFromView(vtkView* view) override;
+
 private:
   vtkTetVolumeRepresentation(const vtkTetVolumeRepresentation&) = delete;
   void operator=(const vtkTetVolumeRepresentation&) = delete;
+
+  void ReleaseMapperResources();
 
   std::string ActiveMapperName;
   vtkGPUTetraRayCastMapper* RayCast;

@@ -1,0 +1,32 @@
+# ctest entries of the ParaView plugin (added by ParaView/CMakeLists.txt).
+# Each runs run_case.py, which starts every ParaView process under its own
+# Xvfb and a timeout, inside pv-run (scripts/setup-paraview.sh).
+get_filename_component(_pv_build "${CMAKE_BINARY_DIR}/.." ABSOLUTE)
+set(_run "${CMAKE_CURRENT_SOURCE_DIR}/run_case.py")
+set(_common --build "${_pv_build}" --data "${TETVOLUME_DATA_DIR}")
+
+function (tetvolume_paraview_test name timeout)
+  add_test(NAME "ParaView.${name}"
+    COMMAND "${TETVOLUME_TEST_PYTHON}" "${_run}" ${ARGN} ${_common}
+            --out "${CMAKE_CURRENT_BINARY_DIR}/${name}")
+  set_tests_properties("ParaView.${name}" PROPERTIES TIMEOUT ${timeout} LABELS "paraview")
+endfunction ()
+
+# 1 rank: LOX post, four cameras (oblique, parallel, close-up with the near
+# plane in the mesh, eye deep inside), against the exact reference and the
+# reviewed baselines (2/255).  Against the reference the cell projection has
+# the module's documented bound of 4/255 (README "Accuracy": pixel centres
+# within the rasterizer's snapping of a projected edge); the ray caster 2.
+tetvolume_paraview_test("Serial.LOX.raycast" 900 serial --mesh lox --mapper raycast)
+tetvolume_paraview_test("Serial.LOX.cellproj" 900 serial --mesh lox --mapper cellproj
+  --reference-tolerance 4)
+# 2 ranks against 1 rank, every pixel: LOX post with both mappers and all
+# four cameras; Blunt Fin with both mappers, oblique and close-up.
+foreach (mapper raycast cellproj)
+  tetvolume_paraview_test("MPI2.LOX.${mapper}" 1500 mpi --ranks 2 --mesh lox --mapper ${mapper})
+  tetvolume_paraview_test("MPI2.BluntFin.${mapper}" 1200 mpi --ranks 2 --mesh bluntfin
+    --mapper ${mapper} --cameras oblique,closeup)
+endforeach ()
+tetvolume_paraview_test("ClientServer" 900 clientserver --mesh lox --mapper raycast
+  --cameras oblique)
+tetvolume_paraview_test("BadInput.MPI2" 1500 badinput --ranks 2 --mesh post --timeout 300)
