@@ -5,7 +5,6 @@
 #include "vtkCell.h"
 #include "vtkCellData.h"
 #include "vtkCellType.h"
-#include "vtkCellTypes.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkDataSetTriangleFilter.h"
@@ -821,15 +820,18 @@ struct PixelBox
 // True when the unstructured grid has 3D cells other than tetrahedra.
 bool HasNonTetVolumeCells(vtkUnstructuredGrid* grid)
 {
-  vtkNew<vtkCellTypes> types;
-  grid->GetCellTypes(types);
-  for (vtkIdType i = 0; i < types->GetNumberOfTypes(); ++i)
+  // Each cell's type (vtkUnstructuredGrid::GetCellTypes(vtkCellTypes*) is
+  // deprecated in VTK 9.2, and its replacement is not in 9.1).
+  std::array<bool, 256> seen{};
+  const vtkIdType numCells = grid->GetNumberOfCells();
+  for (vtkIdType i = 0; i < numCells; ++i)
   {
-    const int type = types->GetCellType(i);
-    if (type == VTK_TETRA)
+    const int type = grid->GetCellType(i);
+    if (type == VTK_TETRA || type < 0 || type > 255 || seen[type])
     {
       continue;
     }
+    seen[type] = true;
     vtkSmartPointer<vtkCell> cell =
       vtkSmartPointer<vtkCell>::Take(vtkGenericCell::InstantiateCell(type));
     if (cell && cell->GetCellDimension() == 3)
