@@ -40,18 +40,23 @@ set(classes
   vtkTetVolumeReference
   )
 
-# Helpers of one class (GLM in an interface, or GL internals): neither
+# Helpers (GLM in an interface, or GL internals): neither
 # installed nor wrapped.
 set(private_classes
+  vtkTetFrame
+  vtkTetGLUtilities
   vtkTetRayCastEntryMask
   vtkTetScalarMerge
+  )
+set(private_headers
+  vtkTetGLM.h
   )
 
 vtk_module_add_module(TetVolume::RenderingTetVolume
   CLASSES ${classes}
   PRIVATE_CLASSES ${private_classes}
   SOURCES ${tetvolume_shader_sources}
-  PRIVATE_HEADERS ${tetvolume_shader_headers}
+  PRIVATE_HEADERS ${tetvolume_shader_headers} ${private_headers}
   )
 vtk_module_link(TetVolume::RenderingTetVolume PRIVATE glm::glm)
 target_compile_definitions(RenderingTetVolume PRIVATE GLM_FORCE_CTOR_INIT)

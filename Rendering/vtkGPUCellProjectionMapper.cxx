@@ -16,6 +16,8 @@
 #include "vtkShaderProgram.h"
 #include "vtkTetBufferTexture.h"
 #include "vtkTetCompositePass.h"
+#include "vtkTetFrame.h"
+#include "vtkTetGLUtilities.h"
 #include "vtkTetMesh.h"
 #include "vtkTetMeshBuffers.h"
 #include "vtkTetOpaqueDepth.h"
@@ -104,32 +106,16 @@ public:
     this->ReleaseTargets();
     this->Width = w;
     this->Height = h;
-    this->Accum = vtkTetVolumeMapper::NewRenderTarget(this->Context, w, h, 4);
-    this->FBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-    this->FBO->SetContext(this->Context);
-    this->Context->GetState()->PushFramebufferBindings();
-    this->FBO->Bind();
-    this->FBO->AddColorAttachment(0, this->Accum);
-    this->FBO->ActivateDrawBuffers(1);
-    const bool ok = this->FBO->CheckFrameBufferStatus(GL_FRAMEBUFFER);
-    this->Context->GetState()->PopFramebufferBindings();
-    return ok;
+    this->Accum = vtkTetGLUtilities::NewRenderTarget(this->Context, w, h, 4);
+    this->FBO = vtkTetGLUtilities::NewFramebuffer(this->Context, { this->Accum });
+    return this->FBO != nullptr;
   }
 
   void ReleaseTargets()
   {
     vtkWindow* w = this->Context;
-    if (this->FBO)
-    {
-      this->FBO->ReleaseGraphicsResources(w);
-    }
-    if (this->Accum)
-    {
-      this->Accum->ReleaseGraphicsResources(w);
-    }
+    vtkTetGLUtilities::Release(w, this->FBO, this->Accum);
     this->OpaqueDepth->ReleaseGraphicsResources(w);
-    this->FBO = nullptr;
-    this->Accum = nullptr;
     this->Width = this->Height = 0;
   }
 
@@ -357,11 +343,9 @@ void vtkGPUCellProjectionMapper::RenderVolume(
     gl.OrderVersion != version || gl.OrderSize != count || gl.OrderFront != front ||
     gl.OrderBack != back)
   {
-    // Upload() tells failure by glGetError(): errors others left (VTK's own
-    // clearing macro is empty in release builds) must not count as ours.
-    for (int i = 0; i < 64 && glGetError() != GL_NO_ERROR; ++i)
-    {
-    }
+    // Upload() tells failure by glGetError(): errors others left must not
+    // count as ours.
+    vtkTetGLUtilities::DrainErrors();
     if (!gl.Order->Upload(context, order->data(), count, vtkTetBufferTexture::R32I))
     {
       this->ReportRenderProblem(
@@ -377,10 +361,9 @@ void vtkGPUCellProjectionMapper::RenderVolume(
     this->LastBytesUploaded += static_cast<vtkIdType>(count * sizeof(int));
   }
 
-  const vtkTetVolumeMapper::Frames frames = this->ComputeFrames(ren, vol, width, height);
+  const vtkTetFrame frames = vtkTetFrame::Compute(
+    ren, vol, this->Buffers->GetCenter(), this->Buffers->GetScale(), width, height);
   const glm::dmat4& mvp = frames.MVP;
-  const glm::dmat4& invMVP = frames.InverseMVP;
-  const glm::mat3 lengthMatrix(frames.LengthMatrix);
   // The eye (w = 1), or the direction toward the viewer (w = 0), exactly as
   // the fragment shader's rays see it.
   const glm::vec4 eye = frames.Eye.w > 0.0
@@ -388,7 +371,7 @@ void vtkGPUCellProjectionMapper::RenderVolume(
     : glm::vec4(glm::vec3(glm::normalize(glm::dvec3(frames.Eye))), 0.0f);
   const bool mip = this->BlendMode == vtkUnstructuredGridVolumeMapper::MAXIMUM_INTENSITY_BLEND;
 
-  const ScopedGLState saved(ostate);
+  const vtkTetGLUtilities::ScopedState saved(ostate);
   // The renderer's scissor box is in window pixels; our target starts at 0.
   ostate->PushFramebufferBindings();
   ostate->vtkglViewport(0, 0, width, height);
@@ -424,12 +407,9 @@ void vtkGPUCellProjectionMapper::RenderVolume(
   opaqueDepth->Activate();
   draw->SetUniformi("tetOrder", gl.Order->GetTextureUnit());
   draw->SetUniformi("tetOpaqueDepth", opaqueDepth->GetTextureUnit());
-  SetUniformMatrix(draw, "tetMVP", mvp);
-  SetUniformMatrix(draw, "tetInvMVP", invMVP);
-  draw->SetUniformMatrix3x3("tetLengthMatrix", const_cast<float*>(glm::value_ptr(lengthMatrix)));
-  draw->SetUniformf("tetLengthScale", static_cast<float>(frames.LengthScale));
-  const float viewport[2] = { static_cast<float>(width), static_cast<float>(height) };
-  draw->SetUniform2f("tetViewportSize", viewport);
+  vtkTetGLUtilities::SetUniformMatrix(draw, "tetMVP", mvp);
+  frames.SetRayUniforms(draw);
+  frames.SetLengthUniforms(draw);
   draw->SetUniform4f("tetEye", glm::value_ptr(eye));
   gl.EmptyVAO->Bind();
   gl.FaceIndices->Bind();

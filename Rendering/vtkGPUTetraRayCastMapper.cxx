@@ -14,6 +14,8 @@
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTetCompositePass.h"
+#include "vtkTetFrame.h"
+#include "vtkTetGLUtilities.h"
 #include "vtkTetMesh.h"
 #include "vtkTetMeshBuffers.h"
 #include "vtkTetOpaqueDepth.h"
@@ -34,16 +36,28 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkGPUTetraRayCastMapper);
 
 //------------------------------------------------------------------------------
-// The GL objects of one context: render targets, programs, the query.
+// The GL objects of one context (render targets, programs, the query), and
+// where the rays start.
 class vtkGPUTetraRayCastMapper::Internals
 {
 public:
+  vtkIdType EyeTetHint = -1;
+  // vtkTetMesh::NudgeOffBoundary for the last eye (data coordinates).
+  struct StartCache
+  {
+    glm::dvec3 Eye = glm::dvec3(std::numeric_limits<double>::quiet_NaN());
+    vtkMTimeType Mesh = 0;
+    vtkIdType Tet = -1;
+    glm::dvec3 Moved = glm::dvec3(0.0);
+  } Start;
+
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
   int Width = 0;
   int Height = 0;
@@ -69,7 +83,7 @@ public:
 
   vtkSmartPointer<vtkTextureObject> NewTexture(int comps, bool depth)
   {
-    return vtkTetVolumeMapper::NewRenderTarget(
+    return vtkTetGLUtilities::NewRenderTarget(
       this->Context, this->Width, this->Height, comps, depth);
   }
 
@@ -88,32 +102,18 @@ public:
     {
       this->Accum[i] = this->NewTexture(4, false);
       this->State[i] = this->NewTexture(4, false);
-      this->WalkFBO[i] = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-      this->WalkFBO[i]->SetContext(this->Context);
-      this->Context->GetState()->PushFramebufferBindings();
-      this->WalkFBO[i]->Bind();
-      this->WalkFBO[i]->AddColorAttachment(0, this->Accum[i]);
-      this->WalkFBO[i]->AddColorAttachment(1, this->State[i]);
-      // Read-only: the walk runs only where the entry pass found a face.
-      this->WalkFBO[i]->AddDepthAttachment(this->EntryDepth);
-      this->WalkFBO[i]->ActivateDrawBuffers(2);
-      const bool ok = this->WalkFBO[i]->CheckFrameBufferStatus(GL_FRAMEBUFFER);
-      this->Context->GetState()->PopFramebufferBindings();
-      if (!ok)
+      // The depth is read-only: the walk runs only where the entry pass
+      // found a face.
+      this->WalkFBO[i] = vtkTetGLUtilities::NewFramebuffer(
+        this->Context, { this->Accum[i], this->State[i] }, this->EntryDepth);
+      if (!this->WalkFBO[i])
       {
         return false;
       }
     }
-    this->EntryFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-    this->EntryFBO->SetContext(this->Context);
-    this->Context->GetState()->PushFramebufferBindings();
-    this->EntryFBO->Bind();
-    this->EntryFBO->AddColorAttachment(0, this->Entry);
-    this->EntryFBO->AddDepthAttachment(this->EntryDepth);
-    this->EntryFBO->ActivateDrawBuffers(1);
-    const bool ok = this->EntryFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER);
-    this->Context->GetState()->PopFramebufferBindings();
-    return ok;
+    this->EntryFBO =
+      vtkTetGLUtilities::NewFramebuffer(this->Context, { this->Entry }, this->EntryDepth);
+    return this->EntryFBO != nullptr;
   }
 
   void ReleaseTargets()
@@ -121,34 +121,11 @@ public:
     vtkWindow* w = this->Context;
     for (int i = 0; i < 2; ++i)
     {
-      if (this->WalkFBO[i])
-      {
-        this->WalkFBO[i]->ReleaseGraphicsResources(w);
-      }
-      for (vtkTextureObject* t : { this->Accum[i].Get(), this->State[i].Get() })
-      {
-        if (t)
-        {
-          t->ReleaseGraphicsResources(w);
-        }
-      }
-      this->WalkFBO[i] = nullptr;
-      this->Accum[i] = this->State[i] = nullptr;
+      vtkTetGLUtilities::Release(w, this->WalkFBO[i], this->Accum[i], this->State[i]);
     }
-    if (this->EntryFBO)
-    {
-      this->EntryFBO->ReleaseGraphicsResources(w);
-    }
+    vtkTetGLUtilities::Release(w, this->EntryFBO);
     this->Depth->ReleaseGraphicsResources(w);
-    for (vtkTextureObject* t : { this->Entry.Get(), this->EntryDepth.Get() })
-    {
-      if (t)
-      {
-        t->ReleaseGraphicsResources(w);
-      }
-    }
-    this->EntryFBO = nullptr;
-    this->Entry = this->EntryDepth = nullptr;
+    vtkTetGLUtilities::Release(w, this->Entry, this->EntryDepth);
     this->OpaqueDepth = nullptr;
     this->Width = this->Height = 0;
   }
@@ -297,11 +274,9 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
   gl.OpaqueDepth = gl.Depth->GetTexture();
 
   vtkCamera* camera = ren->GetActiveCamera();
-  const vtkTetVolumeMapper::Frames frames = this->ComputeFrames(ren, vol, width, height);
+  const vtkTetFrame frames = vtkTetFrame::Compute(
+    ren, vol, this->Buffers->GetCenter(), this->Buffers->GetScale(), width, height);
   const glm::dmat4& mvp = frames.MVP;
-  const glm::dmat4& invMVP = frames.InverseMVP;
-  const glm::mat3 lengthMatrix(frames.LengthMatrix);
-  const double lengthScale = frames.LengthScale;
 
   // Where t = 0 (near plane) and t = 1 (far plane) put the eye and the mesh.
   const bool parallel = camera->GetParallelProjection() != 0;
@@ -331,7 +306,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     // start from there: the rays themselves stay exact.
     // The scan of the boundary faces runs again only when the eye or the
     // mesh changed.
-    StartCache& cache = this->Start;
+    Internals::StartCache& cache = gl.Start;
     if (frames.Eye.w > 0.0 &&
       (cache.Mesh != this->Mesh->GetMTime() || cache.Eye != frames.EyeData))
     {
@@ -354,11 +329,11 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
       startVertices = glm::ivec4(v[0], v[1], v[2], v[3]);
     }
     eyeTet = frames.Eye.w > 0.0
-      ? static_cast<int>(this->Mesh->FindTet(eyeData, this->EyeTetHint))
+      ? static_cast<int>(this->Mesh->FindTet(eyeData, gl.EyeTetHint))
       : -1;
     if (eyeTet >= 0)
     {
-      this->EyeTetHint = eyeTet;
+      gl.EyeTetHint = eyeTet;
       const auto& v = this->Mesh->GetTets()[eyeTet];
       eyeVertices = glm::ivec4(v[0], v[1], v[2], v[3]);
     }
@@ -389,7 +364,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
         std::max(4096.0, 64.0 * std::cbrt(static_cast<double>(numTets)))));
   const bool mip = this->BlendMode == vtkUnstructuredGridVolumeMapper::MAXIMUM_INTENSITY_BLEND;
 
-  const ScopedGLState saved(ostate);
+  const vtkTetGLUtilities::ScopedState saved(ostate);
   glDepthRange(0.0, 1.0); // the entry pass's depth ordering needs all of it
   // The renderer's scissor box is in window pixels; our targets start at 0.
   ostate->PushFramebufferBindings();
@@ -458,11 +433,8 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     walk->SetUniformi("tetState", gl.State[cur]->GetTextureUnit());
     walk->SetUniformi("tetEntry", gl.Entry->GetTextureUnit());
     walk->SetUniformi("tetOpaqueDepth", gl.OpaqueDepth->GetTextureUnit());
-    SetUniformMatrix(walk, "tetInvMVP", invMVP);
-    walk->SetUniformMatrix3x3("tetLengthMatrix", const_cast<float*>(glm::value_ptr(lengthMatrix)));
-    walk->SetUniformf("tetLengthScale", static_cast<float>(lengthScale));
-    const float viewport[2] = { static_cast<float>(width), static_cast<float>(height) };
-    walk->SetUniform2f("tetViewportSize", viewport);
+    frames.SetRayUniforms(walk);
+    frames.SetLengthUniforms(walk);
     walk->SetUniformi("tetEyeTet", eyeTet);
     const int ev01[2] = { eyeVertices.x, eyeVertices.y };
     const int ev23[2] = { eyeVertices.z, eyeVertices.w };
@@ -551,13 +523,11 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     }
     entry->SetUniformi("tetState", gl.State[cur]->GetTextureUnit());
     entry->SetUniformi("tetOpaqueDepth", gl.OpaqueDepth->GetTextureUnit());
-    SetUniformMatrix(entry, "tetEntryMVP", mvp);
-    SetUniformMatrix(entry, "tetEntryAbsMVP", absMVP);
+    vtkTetGLUtilities::SetUniformMatrix(entry, "tetEntryMVP", mvp);
+    vtkTetGLUtilities::SetUniformMatrix(entry, "tetEntryAbsMVP", absMVP);
     entry->SetUniform4f("tetEntryEye", glm::value_ptr(eyeHomogeneous));
     entry->SetUniformf("tetGrowPixels", gl.GrowPixels);
-    SetUniformMatrix(entry, "tetInvMVP", invMVP);
-    const float viewport[2] = { static_cast<float>(width), static_cast<float>(height) };
-    entry->SetUniform2f("tetViewportSize", viewport);
+    frames.SetRayUniforms(entry);
     entry->SetUniformf("tetDepthOrigin", static_cast<float>(depthOrigin));
     entry->SetUniformf("tetDepthScale", static_cast<float>(depthScale));
     gl.EmptyVAO->Bind();
@@ -591,11 +561,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     std::vector<float> steps(static_cast<size_t>(width) * height);
     gl.WalkFBO[cur]->Bind(GL_READ_FRAMEBUFFER);
     gl.WalkFBO[cur]->ActivateReadBuffer(1);
-    GLint packAlignment = 4;
-    ostate->vtkglGetIntegerv(GL_PACK_ALIGNMENT, &packAlignment);
-    ostate->vtkglPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glReadPixels(0, 0, width, height, GL_BLUE, GL_FLOAT, steps.data());
-    ostate->vtkglPixelStorei(GL_PACK_ALIGNMENT, packAlignment);
+    vtkTetGLUtilities::ReadPixels(ostate, width, height, GL_BLUE, GL_FLOAT, steps.data(), 4);
     double total = 0.0;
     for (float s : steps)
     {

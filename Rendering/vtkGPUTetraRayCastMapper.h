@@ -40,7 +40,6 @@
 #include "vtkRenderingTetVolumeModule.h" // For export macro
 #include "vtkTetVolumeMapper.h"
 
-#include <limits> // For StartCache
 #include <memory> // For std::unique_ptr
 
 class VTKRENDERINGTETVOLUME_EXPORT vtkGPUTetraRayCastMapper : public vtkTetVolumeMapper
@@ -119,15 +118,6 @@ protected:
   int LastEntryPasses = 0;
   int EntryFaceLists = ENTRY_FACE_LISTS_AUTOMATIC;
   bool PeelLimitWarned = false;
-  vtkIdType EyeTetHint = -1;
-  // vtkTetMesh::NudgeOffBoundary for the last eye (data coordinates).
-  struct StartCache
-  {
-    glm::dvec3 Eye = glm::dvec3(std::numeric_limits<double>::quiet_NaN());
-    vtkMTimeType Mesh = 0;
-    vtkIdType Tet = -1;
-    glm::dvec3 Moved = glm::dvec3(0.0);
-  } Start;
 
 private:
   vtkGPUTetraRayCastMapper(const vtkGPUTetraRayCastMapper&) = delete;

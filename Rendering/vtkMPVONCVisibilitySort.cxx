@@ -6,6 +6,7 @@
 #include "vtkIdTypeArray.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
+#include "vtkTetGLM.h"
 #include "vtkTetMesh.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -47,26 +48,10 @@ struct View
   bool Parallel = false;
 };
 
-glm::dmat4 ToGlm(vtkMatrix4x4* m)
-{
-  glm::dmat4 r(1.0);
-  if (m)
-  {
-    for (int i = 0; i < 4; ++i)
-    {
-      for (int j = 0; j < 4; ++j)
-      {
-        r[j][i] = m->GetElement(i, j); // glm is column-major
-      }
-    }
-  }
-  return r;
-}
-
 // False when the model transform cannot be inverted.
 bool MakeView(vtkCamera* camera, vtkMatrix4x4* model, View& view)
 {
-  view.Model = ToGlm(model);
+  view.Model = vtkTetToGLM(model);
   const double det = glm::determinant(view.Model);
   const bool invertible = det != 0.0 && std::isfinite(det);
   if (!invertible)

@@ -4,6 +4,7 @@
 #include "vtkOpenGLError.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
+#include "vtkTetGLUtilities.h"
 #include "vtkTextureUnitManager.h"
 #include "vtkWindow.h"
 #include "vtk_glew.h"
@@ -113,11 +114,8 @@ bool vtkTetBufferTexture::Upload(
     this->LastError = msg.str();
     return false;
   }
-  // Errors other code left behind must not pass for ours (release builds of
-  // VTK compile vtkOpenGLClearErrorMacro to nothing): drain them, bounded.
-  for (int i = 0; i < 64 && glGetError() != GL_NO_ERROR; ++i)
-  {
-  }
+  // Errors other code left behind must not pass for ours.
+  vtkTetGLUtilities::DrainErrors();
   if (!this->Buffer)
   {
     glGenBuffers(1, &this->Buffer);

@@ -4,6 +4,7 @@
 #include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
+#include "vtkTetGLUtilities.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
@@ -61,21 +62,8 @@ void vtkTetOpaqueDepth::Capture(vtkOpenGLRenderWindow* context, int x, int y, in
   }
   if (format != this->Format || w != this->Width || h != this->Height || !this->Texture)
   {
-    if (this->Texture)
-    {
-      this->Texture->ReleaseGraphicsResources(context);
-    }
-    if (this->ResolveFBO)
-    {
-      this->ResolveFBO->ReleaseGraphicsResources(context);
-      this->ResolveFBO = nullptr;
-    }
-    this->Texture = vtkSmartPointer<vtkTextureObject>::New();
-    this->Texture->SetContext(context);
-    this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
-    this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
-    this->Texture->SetMinificationFilter(vtkTextureObject::Nearest);
-    this->Texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+    vtkTetGLUtilities::Release(context, this->Texture, this->ResolveFBO);
+    this->Texture = vtkTetGLUtilities::NewTexture(context);
     if (format == -2)
     {
       this->Texture->AllocateDepthStencil(w, h);
@@ -125,16 +113,7 @@ void vtkTetOpaqueDepth::ReleaseGraphicsResources(vtkWindow* window)
   {
     return;
   }
-  if (this->ResolveFBO)
-  {
-    this->ResolveFBO->ReleaseGraphicsResources(window);
-  }
-  if (this->Texture)
-  {
-    this->Texture->ReleaseGraphicsResources(window);
-  }
-  this->ResolveFBO = nullptr;
-  this->Texture = nullptr;
+  vtkTetGLUtilities::Release(window, this->ResolveFBO, this->Texture);
   this->Format = -1;
   this->Width = this->Height = 0;
 }

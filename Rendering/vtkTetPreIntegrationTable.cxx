@@ -4,6 +4,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkShaderProgram.h"
 #include "vtkTetBufferTexture.h"
+#include "vtkTetGLUtilities.h"
 #include "vtkTetTransferFunction.h"
 #include "vtkTextureObject.h"
 
@@ -186,12 +187,7 @@ bool vtkTetPreIntegrationTable::Update(vtkOpenGLRenderWindow* context, vtkTetTra
       this->PsiTexture->ReleaseGraphicsResources(this->PsiTexture->GetContext());
       context->MakeCurrent();
     }
-    this->PsiTexture = vtkSmartPointer<vtkTextureObject>::New();
-    this->PsiTexture->SetContext(context);
-    this->PsiTexture->SetWrapS(vtkTextureObject::ClampToEdge);
-    this->PsiTexture->SetWrapT(vtkTextureObject::ClampToEdge);
-    this->PsiTexture->SetMinificationFilter(vtkTextureObject::Linear);
-    this->PsiTexture->SetMagnificationFilter(vtkTextureObject::Linear);
+    this->PsiTexture = vtkTetGLUtilities::NewTexture(context, true);
     if (!this->PsiTexture->Create2DFromRaw(
           N, N, 1, VTK_FLOAT, const_cast<float*>(GetPsiTable())))
     {

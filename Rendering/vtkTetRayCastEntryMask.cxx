@@ -9,6 +9,7 @@
 #include "vtkOpenGLVertexArrayObject.h"
 #include "vtkShaderProgram.h"
 #include "vtkTetBufferTexture.h"
+#include "vtkTetGLUtilities.h"
 #include "vtkTetMesh.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
@@ -48,36 +49,16 @@ bool vtkTetRayCastEntryMask::Prepare(vtkOpenGLRenderWindow* context, int tilesX,
   {
     return true;
   }
-  if (this->FlagsFBO)
-  {
-    this->FlagsFBO->ReleaseGraphicsResources(context);
-  }
-  if (this->Flags)
-  {
-    this->Flags->ReleaseGraphicsResources(context);
-  }
+  vtkTetGLUtilities::Release(context, this->FlagsFBO, this->Flags);
   this->TilesX = tilesX;
   this->TilesY = tilesY;
-  this->Flags = vtkSmartPointer<vtkTextureObject>::New();
-  this->Flags->SetContext(context);
+  this->Flags = vtkTetGLUtilities::NewTexture(context);
   if (!this->Flags->Allocate2D(tilesX, tilesY, 1, VTK_UNSIGNED_CHAR))
   {
-    this->FlagsFBO = nullptr;
     return false;
   }
-  this->FlagsFBO = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
-  this->FlagsFBO->SetContext(context);
-  context->GetState()->PushFramebufferBindings();
-  this->FlagsFBO->Bind();
-  this->FlagsFBO->AddColorAttachment(0, this->Flags);
-  this->FlagsFBO->ActivateDrawBuffers(1);
-  const bool ok = this->FlagsFBO->CheckFrameBufferStatus(GL_FRAMEBUFFER);
-  context->GetState()->PopFramebufferBindings();
-  if (!ok)
-  {
-    this->FlagsFBO = nullptr;
-  }
-  return ok;
+  this->FlagsFBO = vtkTetGLUtilities::NewFramebuffer(context, { this->Flags });
+  return this->FlagsFBO != nullptr;
 }
 
 //------------------------------------------------------------------------------
@@ -216,11 +197,8 @@ bool vtkTetRayCastEntryMask::FindLiveTiles(
   this->FlagBytes.resize(static_cast<size_t>(this->TilesX) * this->TilesY);
   this->FlagsFBO->Bind(GL_READ_FRAMEBUFFER);
   this->FlagsFBO->ActivateReadBuffer(0);
-  GLint packAlignment = 4;
-  ostate->vtkglGetIntegerv(GL_PACK_ALIGNMENT, &packAlignment);
-  ostate->vtkglPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, this->TilesX, this->TilesY, GL_RED, GL_UNSIGNED_BYTE, this->FlagBytes.data());
-  ostate->vtkglPixelStorei(GL_PACK_ALIGNMENT, packAlignment);
+  vtkTetGLUtilities::ReadPixels(
+    ostate, this->TilesX, this->TilesY, GL_RED, GL_UNSIGNED_BYTE, this->FlagBytes.data(), 1);
   const size_t row = static_cast<size_t>(this->TilesX) + 1;
   this->Sums.assign(row * (this->TilesY + 1), 0);
   int live = 0;
@@ -325,18 +303,7 @@ void vtkTetRayCastEntryMask::ReleaseGraphicsResources(vtkWindow* window)
     {
       this->Quad->ReleaseGraphicsResources(this->Context);
     }
-    if (this->FlagsFBO)
-    {
-      this->FlagsFBO->ReleaseGraphicsResources(this->Context);
-    }
-    if (this->Flags)
-    {
-      this->Flags->ReleaseGraphicsResources(this->Context);
-    }
-    if (this->FaceList)
-    {
-      this->FaceList->ReleaseGraphicsResources(this->Context);
-    }
+    vtkTetGLUtilities::Release(this->Context, this->FlagsFBO, this->Flags, this->FaceList);
   }
   this->Quad.reset();
   this->FlagsFBO = nullptr;

@@ -6,6 +6,7 @@
 #include "vtkOpenGLVertexArrayObject.h"
 #include "vtkShaderProgram.h"
 #include "vtkTetBufferTexture.h"
+#include "vtkTetGLUtilities.h"
 #include "vtkTransformFeedback.h"
 #include "vtk_glew.h"
 
@@ -44,9 +45,7 @@ bool vtkTetScalarMerge::Merge(vtkOpenGLRenderWindow* context, vtkTetBufferTextur
   {
     this->VAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
   }
-  for (int i = 0; i < 64 && glGetError() != GL_NO_ERROR; ++i)
-  {
-  }
+  vtkTetGLUtilities::DrainErrors();
   points->Activate();
   scalars->Activate();
   program->SetUniformi("tetOldPoints", points->GetTextureUnit());

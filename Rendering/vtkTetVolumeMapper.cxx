@@ -4,7 +4,6 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
 #include "vtkCommand.h"
-#include "vtkMatrix4x4.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkDataSet.h"
@@ -19,17 +18,12 @@
 #include "vtkTetMeshBuffers.h"
 #include "vtkTetPreIntegrationTable.h"
 #include "vtkTetTransferFunction.h"
-#include "vtkTextureObject.h"
 #include "vtkTimerLog.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
-#include "vtk_glew.h"
-
 #include "vtkTetCommon.h"
 #include "vtkTetPreIntegration.h"
-
-#include <glm/gtc/type_ptr.hpp>
 
 #include <cmath>
 #include <sstream>
@@ -68,124 +62,6 @@ void vtkTetVolumeMapper::SetInputData(vtkDataSet* input)
 void vtkTetVolumeMapper::SetInputData(vtkUnstructuredGridBase* input)
 {
   this->SetInputDataInternal(0, input);
-}
-
-//------------------------------------------------------------------------------
-void vtkTetVolumeMapper::SetUniformMatrix(
-  vtkShaderProgram* program, const char* name, const glm::dmat4& m)
-{
-  glm::mat4 f(m);
-  program->SetUniformMatrix4x4(name, glm::value_ptr(f));
-}
-
-//------------------------------------------------------------------------------
-glm::dmat4 vtkTetVolumeMapper::ToGLM(vtkMatrix4x4* m)
-{
-  glm::dmat4 r;
-  for (int i = 0; i < 4; ++i)
-  {
-    for (int j = 0; j < 4; ++j)
-    {
-      r[j][i] = m->GetElement(i, j);
-    }
-  }
-  return r;
-}
-
-//------------------------------------------------------------------------------
-vtkTetVolumeMapper::Frames vtkTetVolumeMapper::ComputeFrames(
-  vtkRenderer* ren, vtkVolume* vol, int width, int height) const
-{
-  auto maxAbs = [](const auto& m, int n) {
-    double v = 0.0;
-    for (int i = 0; i < n; ++i)
-    {
-      for (int j = 0; j < n; ++j)
-      {
-        v = std::max(v, std::abs(m[i][j]));
-      }
-    }
-    return v > 0.0 && std::isfinite(v) ? v : 1.0;
-  };
-  Frames f;
-  const double* center = this->Buffers->GetCenter();
-  const double scale = this->Buffers->GetScale();
-  const glm::dmat4 normToData(
-    scale, 0, 0, 0, 0, scale, 0, 0, 0, 0, scale, 0, center[0], center[1], center[2], 1);
-  f.DataToWorld = ToGLM(vol->GetMatrix());
-  const glm::dmat4 worldToClip = ToGLM(ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
-    static_cast<double>(width) / height, -1, 1));
-  f.MVP = worldToClip * f.DataToWorld * normToData;
-  f.MVP /= maxAbs(f.MVP, 4);
-  f.InverseMVP = glm::inverse(f.MVP);
-  f.InverseMVP /= maxAbs(f.InverseMVP, 4);
-  const glm::dmat3 linear(f.DataToWorld * normToData);
-  f.LengthScale = maxAbs(linear, 3);
-  f.LengthMatrix = linear / f.LengthScale;
-  f.Eye = f.InverseMVP * glm::dvec4(0.0, 0.0, -1.0, 0.0);
-  if (ren->GetActiveCamera()->GetParallelProjection())
-  {
-    f.Eye.w = 0.0;
-  }
-  f.Eye /= glm::length(f.Eye);
-  const glm::dvec4 eyeData = normToData * f.Eye;
-  f.EyeData = f.Eye.w > 0.0 ? glm::dvec3(eyeData) / eyeData.w : glm::dvec3(0.0);
-  return f;
-}
-
-//------------------------------------------------------------------------------
-vtkTetVolumeMapper::ScopedGLState::ScopedGLState(vtkOpenGLState* state)
-  : State(state)
-  , CullFaceMode(GL_BACK)
-  , DepthRange{ 0.0, 1.0 }
-  , DepthClamp(glIsEnabled(GL_DEPTH_CLAMP) == GL_TRUE)
-  , Viewport(state)
-  , Blend(state, GL_BLEND)
-  , DepthTest(state, GL_DEPTH_TEST)
-  , CullFace(state, GL_CULL_FACE)
-  , Scissor(state, GL_SCISSOR_TEST)
-  , DepthMask(state)
-  , DepthFunc(state)
-  , ClearColor(state)
-  , BlendFunc(state)
-{
-  glGetIntegerv(GL_CULL_FACE_MODE, &this->CullFaceMode);
-  glGetDoublev(GL_DEPTH_RANGE, this->DepthRange);
-}
-
-vtkTetVolumeMapper::ScopedGLState::~ScopedGLState()
-{
-  this->State->vtkglCullFace(static_cast<unsigned int>(this->CullFaceMode));
-  glDepthRange(this->DepthRange[0], this->DepthRange[1]);
-  if (this->DepthClamp)
-  {
-    glEnable(GL_DEPTH_CLAMP);
-  }
-  else
-  {
-    glDisable(GL_DEPTH_CLAMP);
-  }
-}
-
-//------------------------------------------------------------------------------
-vtkSmartPointer<vtkTextureObject> vtkTetVolumeMapper::NewRenderTarget(
-  vtkOpenGLRenderWindow* context, int w, int h, int components, bool depth)
-{
-  auto t = vtkSmartPointer<vtkTextureObject>::New();
-  t->SetContext(context);
-  t->SetWrapS(vtkTextureObject::ClampToEdge);
-  t->SetWrapT(vtkTextureObject::ClampToEdge);
-  t->SetMinificationFilter(vtkTextureObject::Nearest);
-  t->SetMagnificationFilter(vtkTextureObject::Nearest);
-  if (depth)
-  {
-    t->AllocateDepth(w, h, vtkTextureObject::Float32);
-  }
-  else
-  {
-    t->Allocate2D(w, h, components, VTK_FLOAT);
-  }
-  return t;
 }
 
 //------------------------------------------------------------------------------

@@ -28,21 +28,13 @@
 #include <string> // For std::string
 #include <vector> // For std::vector
 
-#ifndef __VTK_WRAP__
-#include "vtkOpenGLState.h" // For ScopedGLState
-#include <glm/glm.hpp>      // For Frames
-#endif
-
 class vtkDataArray;
 class vtkDataSet;
-class vtkMatrix4x4;
 class vtkOpenGLRenderWindow;
 class vtkTetMesh;
 class vtkTetMeshBuffers;
 class vtkTetPreIntegrationTable;
 class vtkTetTransferFunction;
-class vtkShaderProgram;
-class vtkTextureObject;
 
 class VTKRENDERINGTETVOLUME_EXPORT vtkTetVolumeMapper : public vtkUnstructuredGridVolumeMapper
 {
@@ -153,73 +145,6 @@ protected:
   /** Bring mesh, scalars and transfer function up to date; false if nothing to draw. */
   bool PrepareInput(vtkVolume* vol);
   bool ExtractScalars(vtkDataSet* grid);
-
-#ifndef __VTK_WRAP__
-  /**
-   * The transforms a frame needs, in double precision: the normalized mesh
-   * frame of the buffers to clip space (scaled so its entries are near 1:
-   * homogeneous coordinates do not care, and float clip coordinates of meshes
-   * at 1e-30 would otherwise vanish in the rasterizer), its inverse, data to
-   * world, and the linear part of normalized frame to world split as
-   * LengthScale * LengthMatrix, so float lengths neither overflow nor
-   * underflow.  Eye: the centre of projection in the normalized frame,
-   * homogeneous, of unit length: w > 0 for a perspective projection, w = 0
-   * and xyz toward the viewer for a parallel one (the clip-space point (0,
-   * 0, -1, 0) mapped back, so view shear and stereo are honoured).
-   */
-  struct Frames
-  {
-    glm::dmat4 MVP;
-    glm::dmat4 InverseMVP;
-    glm::dmat4 DataToWorld;
-    glm::dmat3 LengthMatrix;
-    double LengthScale = 1.0;
-    glm::dvec4 Eye;
-    glm::dvec3 EyeData; // perspective: the eye in data coordinates
-  };
-  Frames ComputeFrames(vtkRenderer* ren, vtkVolume* vol, int width, int height) const;
-
-  /** A VTK (row-major) matrix as GLM's column-major one. */
-  static glm::dmat4 ToGLM(vtkMatrix4x4* m);
-
-  /** Set a mat4 uniform from a double matrix (as float). */
-  static void SetUniformMatrix(vtkShaderProgram* program, const char* name, const glm::dmat4& m);
-
-  /**
-   * The GL state the mappers' passes change, as the scene had it, put back
-   * when this goes out of scope.
-   */
-  class ScopedGLState
-  {
-  public:
-    explicit ScopedGLState(vtkOpenGLState* state);
-    ~ScopedGLState();
-    ScopedGLState(const ScopedGLState&) = delete;
-    ScopedGLState& operator=(const ScopedGLState&) = delete;
-
-  private:
-    vtkOpenGLState* State;
-    int CullFaceMode;      // vtkOpenGLState has no scoped cull face mode
-    double DepthRange[2];  // nor depth range
-    bool DepthClamp;       // nor GL_DEPTH_CLAMP
-    vtkOpenGLState::ScopedglViewport Viewport;
-    vtkOpenGLState::ScopedglEnableDisable Blend;
-    vtkOpenGLState::ScopedglEnableDisable DepthTest;
-    vtkOpenGLState::ScopedglEnableDisable CullFace;
-    vtkOpenGLState::ScopedglEnableDisable Scissor;
-    vtkOpenGLState::ScopedglDepthMask DepthMask;
-    vtkOpenGLState::ScopedglDepthFunc DepthFunc;
-    vtkOpenGLState::ScopedglClearColor ClearColor;
-    vtkOpenGLState::ScopedglBlendFuncSeparate BlendFunc;
-  };
-#endif
-
-  /**
-   * A w x h render target of the mappers' passes: float with `components`
-   * channels, or a float depth texture; nearest filtering, clamped.
-   */
-  static vtkSmartPointer<vtkTextureObject> NewRenderTarget(
-    vtkOpenGLRenderWindow* context, int w, int h, int components, bool depth = false);
 
   /**
    * A shader's source with the shared GLSL pasted in: "//TET::Common" (mesh

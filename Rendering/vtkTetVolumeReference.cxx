@@ -17,6 +17,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkTetGLM.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolumeMapper.h"
@@ -744,22 +745,6 @@ glm::dvec3 TransferModel::Emission(
 }
 
 //------------------------------------------------------------------------------
-glm::dmat4 ToGlm(vtkMatrix4x4* m)
-{
-  glm::dmat4 g(1.0);
-  if (m)
-  {
-    for (int r = 0; r < 4; ++r)
-    {
-      for (int c = 0; c < 4; ++c)
-      {
-        g[c][r] = m->GetElement(r, c); // glm is column-major
-      }
-    }
-  }
-  return g;
-}
-
 bool LexLess(const glm::dvec3& a, const glm::dvec3& b)
 {
   if (a.x != b.x)
@@ -1068,10 +1053,10 @@ int vtkTetVolumeReference::Render()
   }
 
   // Points in world coordinates, and in clip coordinates for the bounds.
-  const glm::dmat4 volumeMatrix = ToGlm(this->VolumeMatrix);
+  const glm::dmat4 volumeMatrix = vtkTetToGLM(this->VolumeMatrix);
   vtkMatrix4x4* projection =
     this->Camera->GetCompositeProjectionTransformMatrix(width / static_cast<double>(height), -1, 1);
-  const glm::dmat4 worldToClip = ToGlm(projection);
+  const glm::dmat4 worldToClip = vtkTetToGLM(projection);
   const glm::dmat4 clipToWorld = glm::inverse(worldToClip);
   const vtkIdType numPoints = grid->GetNumberOfPoints();
   std::vector<glm::dvec3> world(static_cast<std::size_t>(numPoints));
