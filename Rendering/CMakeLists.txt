@@ -1,6 +1,7 @@
 # Shaders are plain .glsl files, turned into C strings at build time.
 set(tetvolume_shaders
   glsl/vtkTetCommon.glsl
+  glsl/vtkTetSideTests.glsl
   glsl/vtkTetPreIntegration.glsl
   glsl/vtkTetRayCastEntryVS.glsl
   glsl/vtkTetRayCastEntryFS.glsl
@@ -24,6 +25,17 @@ foreach (shader IN LISTS tetvolume_shaders)
   list(APPEND tetvolume_shader_sources "${source}")
   list(APPEND tetvolume_shader_headers "${header}")
 endforeach ()
+# The constants C++ and GLSL share: one file, included by the C++ and pasted
+# into every shader (vtkTetGLUtilities::ComposeShader).
+vtk_encode_string(
+  INPUT         vtkTetSharedConstants.h
+  NAME          vtkTetSharedConstantsGLSL
+  EXPORT_SYMBOL "VTKRENDERINGTETVOLUME_NO_EXPORT"
+  EXPORT_HEADER "vtkRenderingTetVolumeModule.h"
+  HEADER_OUTPUT header
+  SOURCE_OUTPUT source)
+list(APPEND tetvolume_shader_sources "${source}")
+list(APPEND tetvolume_shader_headers "${header}")
 
 set(classes
   vtkGPUCellProjectionMapper
@@ -50,6 +62,7 @@ set(private_classes
   )
 set(private_headers
   vtkTetGLM.h
+  vtkTetSharedConstants.h
   )
 
 vtk_module_add_module(TetVolume::RenderingTetVolume

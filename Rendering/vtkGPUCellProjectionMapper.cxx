@@ -22,6 +22,7 @@
 #include "vtkTetMeshBuffers.h"
 #include "vtkTetOpaqueDepth.h"
 #include "vtkTetPreIntegrationTable.h"
+#include "vtkTetSharedConstants.h"
 #include "vtkTextureObject.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVisibilitySort.h"
@@ -387,7 +388,7 @@ void vtkGPUCellProjectionMapper::RenderVolume(
   // Draw every tet's visible faces back to front into the float target.
   gl.FBO->Bind();
   gl.FBO->ActivateDrawBuffers(1);
-  const float empty = mip ? -3.0e38f : 0.0f;
+  const float empty = mip ? static_cast<float>(TET_NO_SCALAR) : 0.0f;
   ostate->vtkglClearColor(empty, empty, empty, empty);
   ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
   ostate->vtkglEnable(GL_BLEND);
@@ -443,7 +444,7 @@ void vtkGPUCellProjectionMapper::RenderVolume(
   // Over the scene, in the renderer's viewport.
   ostate->PopFramebufferBindings();
   ostate->vtkglViewport(originX, originY, width, height);
-  gl.Composite->Render(context, gl.Accum, gl.Accum, 0, mip, this->Table); // MIP: max in red
+  gl.Composite->Render(context, gl.Accum, gl.Accum, 0, this->Table); // MIP: max in red
   this->ForgetRenderProblems();
   vtkOpenGLCheckErrorMacro("failed after vtkGPUCellProjectionMapper::RenderVolume");
 }

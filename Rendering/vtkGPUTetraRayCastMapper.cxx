@@ -21,6 +21,7 @@
 #include "vtkTetOpaqueDepth.h"
 #include "vtkTetPreIntegrationTable.h"
 #include "vtkTetRayCastEntryMask.h"
+#include "vtkTetSharedConstants.h"
 #include "vtkTextureObject.h"
 #include "vtkVolume.h"
 #include "vtkWeakPointer.h"
@@ -362,7 +363,6 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     ? this->MaximumStepsPerRay
     : static_cast<int>(std::min<double>(static_cast<double>(numTets) + 16.0,
         std::max(4096.0, 64.0 * std::cbrt(static_cast<double>(numTets)))));
-  const bool mip = this->BlendMode == vtkUnstructuredGridVolumeMapper::MAXIMUM_INTENSITY_BLEND;
 
   const vtkTetGLUtilities::ScopedState saved(ostate);
   glDepthRange(0.0, 1.0); // the entry pass's depth ordering needs all of it
@@ -573,7 +573,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
   // Over the scene, in the renderer's viewport.
   ostate->PopFramebufferBindings();
   ostate->vtkglViewport(originX, originY, width, height);
-  gl.Composite->Render(context, gl.Accum[cur], gl.State[cur], 1, mip, this->Table);
+  gl.Composite->Render(context, gl.Accum[cur], gl.State[cur], TET_STATE_MAX_SCALAR, this->Table);
   this->ForgetRenderProblems();
   vtkOpenGLCheckErrorMacro("failed after vtkGPUTetraRayCastMapper::RenderVolume");
 }

@@ -35,8 +35,7 @@ bool vtkTetCompositePass::Prepare(vtkOpenGLRenderWindow* context, const std::str
 
 //------------------------------------------------------------------------------
 void vtkTetCompositePass::Render(vtkOpenGLRenderWindow* context, vtkTextureObject* image,
-  vtkTextureObject* maxScalars, int channel, bool maximumIntensity,
-  vtkTetPreIntegrationTable* table)
+  vtkTextureObject* maxScalars, int channel, vtkTetPreIntegrationTable* table)
 {
   if (!this->Quad || !this->Quad->Program)
   {
@@ -59,7 +58,6 @@ void vtkTetCompositePass::Render(vtkOpenGLRenderWindow* context, vtkTextureObjec
   program->SetUniformi("tetAccum", image->GetTextureUnit());
   program->SetUniformi("tetMaxScalars", maxScalars->GetTextureUnit());
   program->SetUniformi("tetMaxScalarChannel", channel);
-  program->SetUniformi("tetMaximumIntensity", maximumIntensity ? 1 : 0);
   table->Activate(program);
   this->Quad->Render();
   table->Deactivate();

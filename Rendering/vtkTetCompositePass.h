@@ -5,10 +5,11 @@
  *
  * The image is premultiplied colour and opacity (blended with ONE,
  * ONE_MINUS_SRC_ALPHA into the renderer's viewport, which the caller sets);
- * for maximum intensity each pixel's largest scalar, read from a channel of
- * a texture, is coloured by the transfer function first.  The program is
- * composed by the mapper (vtkTetVolumeMapper::ComposeShader of
- * vtkTetCompositeFS), so it follows the mapper's shader variant.
+ * for maximum intensity (the mapper's TET_MAXIMUM_INTENSITY variant) each
+ * pixel's largest scalar, read from a channel of a texture, is coloured by
+ * the transfer function instead.  The program is composed by the mapper
+ * (vtkTetVolumeMapper::ComposeShader of vtkTetCompositeFS), so it follows
+ * the mapper's shader variant.
  */
 
 #ifndef vtkTetCompositePass_h
@@ -38,16 +39,15 @@ public:
   bool Prepare(vtkOpenGLRenderWindow* context, const std::string& source);
 
   /**
-   * Blend `image` over the bound framebuffer.  With `maximumIntensity`, the
-   * colour comes from the scalar in channel `channel` of `maxScalars`
-   * (-3e38 where the ray met none).  The table is bound even when unused:
+   * Blend `image` over the bound framebuffer.  In the maximum intensity
+   * variant, the colour comes from the scalar in channel `channel` of
+   * `maxScalars` instead (below -1e38 where the ray met none).  The table is bound even when unused:
    * samplers of different types left on one unit make the draw fail.
    * Leaves depth testing and face culling off and blending on, with
    * ONE / ONE_MINUS_SRC_ALPHA: the caller restores the scene's state.
    */
   void Render(vtkOpenGLRenderWindow* context, vtkTextureObject* image,
-    vtkTextureObject* maxScalars, int channel, bool maximumIntensity,
-    vtkTetPreIntegrationTable* table);
+    vtkTextureObject* maxScalars, int channel, vtkTetPreIntegrationTable* table);
 
   void ReleaseGraphicsResources(vtkWindow* window);
 

@@ -6,6 +6,11 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include "vtkTetCommon.h"
+#include "vtkTetPreIntegration.h"
+#include "vtkTetSharedConstantsGLSL.h"
+#include "vtkTetSideTests.h"
+
 #include <glm/gtc/type_ptr.hpp>
 
 //------------------------------------------------------------------------------
@@ -68,6 +73,18 @@ vtkSmartPointer<vtkOpenGLFramebufferObject> vtkTetGLUtilities::NewFramebuffer(
   const bool ok = fbo->CheckFrameBufferStatus(GL_FRAMEBUFFER);
   context->GetState()->PopFramebufferBindings();
   return ok ? fbo : nullptr;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkTetGLUtilities::ComposeShader(const char* source, const std::string& defines)
+{
+  std::string s = source;
+  vtkShaderProgram::Substitute(s, "//VTK::System::Dec",
+    std::string("//VTK::System::Dec\n") + vtkTetSharedConstantsGLSL + defines, false);
+  vtkShaderProgram::Substitute(s, "//TET::Common", vtkTetCommon);
+  vtkShaderProgram::Substitute(s, "//TET::SideTests", vtkTetSideTests);
+  vtkShaderProgram::Substitute(s, "//TET::PreIntegration", vtkTetPreIntegration);
+  return s;
 }
 
 //------------------------------------------------------------------------------

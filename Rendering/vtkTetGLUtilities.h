@@ -2,7 +2,7 @@
  * @class   vtkTetGLUtilities
  * @brief   The GL plumbing of the TetVolume mappers and passes, written once:
  *          render targets, framebuffers, readbacks, state restore, error
- *          drain and matrix uniforms.
+ *          drain, matrix uniforms and shader composition.
  *
  * Private to the module (GLM in the interface): neither installed nor
  * wrapped.
@@ -17,6 +17,7 @@
 #include <glm/glm.hpp> // For matrices
 
 #include <initializer_list> // For NewFramebuffer
+#include <string>           // For ComposeShader
 
 class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderWindow;
@@ -62,6 +63,15 @@ public:
   {
     (ReleaseOne(window, objects), ...);
   }
+
+  /**
+   * A shader's source with the module's shared GLSL pasted in: after
+   * "//VTK::System::Dec" (where every shader starts) the constants C++ and
+   * GLSL share (vtkTetSharedConstants.h) and `defines`; at "//TET::Common"
+   * mesh access and pixel rays, at "//TET::SideTests" the Plücker side
+   * tests, at "//TET::PreIntegration" the exact segment integral.
+   */
+  static std::string ComposeShader(const char* source, const std::string& defines = "");
 
   /**
    * Forget GL errors others left, so that a glGetError() after our own call

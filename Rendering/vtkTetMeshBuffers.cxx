@@ -7,6 +7,7 @@
 #include "vtkTetBufferTexture.h"
 #include "vtkTetMesh.h"
 #include "vtkTetScalarMerge.h"
+#include "vtkTetSharedConstants.h"
 
 #include <algorithm>
 #include <array>
@@ -14,6 +15,9 @@
 #include <cstdint>
 
 vtkStandardNewMacro(vtkTetMeshBuffers);
+
+static_assert(vtkTetMeshBuffers::MissingScalar > TET_MISSING_SCALAR_ABOVE,
+  "the shaders must read the sentinel as a missing scalar");
 
 namespace
 {

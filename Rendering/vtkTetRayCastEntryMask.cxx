@@ -11,6 +11,7 @@
 #include "vtkTetBufferTexture.h"
 #include "vtkTetGLUtilities.h"
 #include "vtkTetMesh.h"
+#include "vtkTetSharedConstants.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
@@ -39,7 +40,8 @@ bool vtkTetRayCastEntryMask::Prepare(vtkOpenGLRenderWindow* context, int tilesX,
     // Built once per context: a shader that does not compile stays failed
     // (the entry passes then draw every face) rather than recompiling each
     // peel.
-    this->Quad = std::make_unique<vtkOpenGLQuadHelper>(context, nullptr, vtkTetRayCastMaskFS, "");
+    this->Quad = std::make_unique<vtkOpenGLQuadHelper>(
+      context, nullptr, vtkTetGLUtilities::ComposeShader(vtkTetRayCastMaskFS).c_str(), "");
   }
   if (!this->Quad->Program)
   {
@@ -109,7 +111,8 @@ void vtkTetRayCastEntryMask::ProjectFaces()
     const glm::dvec3 outward = glm::cross(p[1] - p[0], p[2] - p[0]);
     const glm::dvec3 toEye = eye - this->Eye.w * p[0];
     const double tolerance = glm::length(p[1] - p[0]) * glm::length(p[2] - p[0]) *
-      (1.0e-4 * glm::length(toEye) + 1.0e-5 * (glm::length(eye) + this->Eye.w * glm::length(p[0])));
+      (TET_FACING_TOLERANCE_EDGES * glm::length(toEye) +
+        TET_FACING_TOLERANCE_EYE * (glm::length(eye) + this->Eye.w * glm::length(p[0])));
     if (glm::dot(outward, toEye) < -4.0 * tolerance)
     {
       this->Kind[i] = Never;
@@ -131,7 +134,7 @@ void vtkTetRayCastEntryMask::ProjectFaces()
       }
       const glm::dvec2 ndc = glm::dvec2(c) / c.w;
       const glm::dvec4 terms = absMVP * glm::dvec4(glm::abs(p[k]), 1.0);
-      const double rounding = 32.0 * 1.2e-7 *
+      const double rounding = TET_WINDOW_ROUNDING_GROWTH * TET_WINDOW_ROUNDING *
         (std::max(terms.x, terms.y) + std::max(std::abs(ndc.x), std::abs(ndc.y)) * terms.w) / c.w *
         pixels;
       nearEye = nearEye || rounding > 0.5;
@@ -151,7 +154,8 @@ void vtkTetRayCastEntryMask::ProjectFaces()
       sinHalf = std::min(sinHalf, std::sqrt(std::max(0.5 - 0.5 * cosine, 0.0)));
     }
     const double grow = std::max(static_cast<double>(this->GrowPixels), 1.0);
-    const double margin = std::min(32.0, grow / std::max(sinHalf, 1.0e-6)) + 2.0;
+    const double margin =
+      std::min(TET_MAXIMUM_CORNER_REACH, grow / std::max(sinHalf, 1.0e-6)) + 2.0;
     const glm::dvec2 lo = glm::min(w[0], glm::min(w[1], w[2])) - margin;
     const glm::dvec2 hi = glm::max(w[0], glm::max(w[1], w[2])) + margin;
     if (hi.x < 0.0 || hi.y < 0.0 || lo.x > viewport.x || lo.y > viewport.y)

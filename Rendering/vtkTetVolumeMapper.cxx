@@ -13,7 +13,7 @@
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkRenderer.h"
-#include "vtkShaderProgram.h"
+#include "vtkTetGLUtilities.h"
 #include "vtkTetMesh.h"
 #include "vtkTetMeshBuffers.h"
 #include "vtkTetPreIntegrationTable.h"
@@ -22,8 +22,6 @@
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
-#include "vtkTetCommon.h"
-#include "vtkTetPreIntegration.h"
 
 #include <cmath>
 #include <sstream>
@@ -67,10 +65,7 @@ void vtkTetVolumeMapper::SetInputData(vtkUnstructuredGridBase* input)
 //------------------------------------------------------------------------------
 std::string vtkTetVolumeMapper::ComposeShader(const char* source, const std::string& defines) const
 {
-  std::string s = source;
-  vtkShaderProgram::Substitute(s, "//TET::Common", this->GetShaderVariant() + defines + vtkTetCommon);
-  vtkShaderProgram::Substitute(s, "//TET::PreIntegration", vtkTetPreIntegration);
-  return s;
+  return vtkTetGLUtilities::ComposeShader(source, this->GetShaderVariant() + defines);
 }
 
 //------------------------------------------------------------------------------

@@ -147,9 +147,9 @@ protected:
   bool ExtractScalars(vtkDataSet* grid);
 
   /**
-   * A shader's source with the shared GLSL pasted in: "//TET::Common" (mesh
-   * access and pixel rays, after the variant's defines and `defines`) and
-   * "//TET::PreIntegration" (the exact segment integral).
+   * A shader's source composed for this mapper: the shader variant's
+   * defines and `defines` reach every shader of the mapper (see
+   * vtkTetGLUtilities::ComposeShader for the shared GLSL).
    */
   std::string ComposeShader(const char* source, const std::string& defines = "") const;
 

@@ -6,19 +6,18 @@
 uniform sampler2D tetAccum;
 uniform sampler2D tetMaxScalars; // for MIP, each pixel's largest scalar...
 uniform int tetMaxScalarChannel;  // ...in this channel
-uniform int tetMaximumIntensity;
 in vec2 texCoord;
 //VTK::Output::Dec
 
 void main()
 {
   ivec2 px = ivec2(texCoord * vec2(textureSize(tetAccum, 0)));
+#ifdef TET_MAXIMUM_INTENSITY
+  float smax = texelFetch(tetMaxScalars, px, 0)[tetMaxScalarChannel];
+  vec4 color = smax > TET_NO_SCALAR_BELOW ? tetMaximumIntensityColor(smax) : vec4(0.0);
+#else
   vec4 color = texelFetch(tetAccum, px, 0);
-  if (tetMaximumIntensity != 0)
-  {
-    float smax = texelFetch(tetMaxScalars, px, 0)[tetMaxScalarChannel];
-    color = smax > -1.0e38 ? tetMaximumIntensityColor(smax) : vec4(0.0);
-  }
+#endif
   if (color.a <= 0.0 && dot(color.rgb, vec3(1.0)) <= 0.0)
   {
     discard;

@@ -3,8 +3,9 @@
 // face through which its ray enters the mesh beyond the point where the
 // previous walk left it (depth peeling over the boundary faces).
 //TET::Common
+//TET::SideTests
 uniform isamplerBuffer tetBoundary;
-uniform sampler2D tetState;      // (t resume, max scalar, steps, done)
+uniform sampler2D tetState;      // TET_STATE_* channels
 uniform float tetDepthOrigin;    // gl_FragDepth = (t - origin) * scale
 uniform float tetDepthScale;
 flat in int tetFace;
@@ -13,7 +14,7 @@ flat in int tetFace;
 void main()
 {
   vec4 state = texelFetch(tetState, ivec2(gl_FragCoord.xy), 0);
-  if (state.w > 0.5)
+  if (state[TET_STATE_DONE] > 0.5)
   {
     discard; // this ray is finished (opaque, or ended at geometry)
   }
@@ -50,7 +51,7 @@ void main()
   vec3 pa = tetPoint(f.y);
   vec3 n = cross(tetPoint(f.z) - pa, tetPoint(f.w) - pa); // outward
   float t = dot(n, pa - rayO) / dot(n, rayD);
-  if (!(t > state.x) || t >= tetOpaqueT(gl_FragCoord.xy, rayW))
+  if (!(t > state[TET_STATE_RESUME]) || t >= tetOpaqueT(gl_FragCoord.xy, rayW))
   {
     discard;
   }

@@ -46,7 +46,8 @@ void main()
   // The tolerance bounds the rounding of the cross product (relative to
   // its edges, so slivers keep theirs) and of toEye (absolute).
   float tolerance = length(pb - pa) * length(pc - pa) *
-    (1.0e-4 * length(toEye) + 1.0e-5 * (length(tetEntryEye.xyz) + tetEntryEye.w * length(pa)));
+    (TET_FACING_TOLERANCE_EDGES * length(toEye) +
+      TET_FACING_TOLERANCE_EYE * (length(tetEntryEye.xyz) + tetEntryEye.w * length(pa)));
   if (dot(outward, toEye) < -tolerance)
   {
     gl_Position = vec4(0.0, 0.0, 0.0, 1.0); // no area: no fragments
@@ -68,7 +69,7 @@ void main()
   {
     vec4 terms = tetEntryAbsMVP * vec4(abs(p[k]), 1.0);
     vec2 ndc = c[k].xy / c[k].w;
-    rounding[k] = 32.0 * 1.2e-7 *
+    rounding[k] = TET_WINDOW_ROUNDING_GROWTH * TET_WINDOW_ROUNDING *
       (max(terms.x, terms.y) + max(abs(ndc.x), abs(ndc.y)) * terms.w) / c[k].w * pixels;
     wMax = max(wMax, c[k].w);
     nearEye = nearEye || !(c[k].w > 0.0) || rounding[k] > 1.0;
@@ -126,6 +127,7 @@ void main()
   float grow = max(tetGrowPixels, rounding[corner]);
   vec2 miter = grow * (n1 + n2) / max(1.0 + dot(n1, n2), 1.0e-6);
   float reach = length(miter);
-  vec2 offset = reach > 32.0 ? miter * (32.0 / reach) : miter;
+  vec2 offset =
+    reach > TET_MAXIMUM_CORNER_REACH ? miter * (TET_MAXIMUM_CORNER_REACH / reach) : miter;
   gl_Position.xy += offset / halfSize * gl_Position.w;
 }

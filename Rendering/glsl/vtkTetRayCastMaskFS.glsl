@@ -2,7 +2,7 @@
 // TetVolume ray casting: one flag per tile of the frame, 1 where a ray in it
 // may enter the mesh again (the last entry pass found it a face, and it is
 // not done).  See vtkTetRayCastEntryMask.
-uniform sampler2D tetState; // (t resume, max scalar, steps, done)
+uniform sampler2D tetState; // TET_STATE_* channels
 uniform sampler2D tetEntry; // (face + 1, t), 0 where the last entry pass found none
 uniform ivec2 tetStateSize;
 uniform int tetTile;
@@ -19,7 +19,7 @@ void main()
     {
       ivec2 p = min(base + ivec2(x, y), tetStateSize - 1);
       bool entered = texelFetch(tetEntry, p, 0).x > 0.5;
-      live = entered && texelFetch(tetState, p, 0).w < 0.5 ? 1.0 : live;
+      live = entered && texelFetch(tetState, p, 0)[TET_STATE_DONE] < 0.5 ? 1.0 : live;
     }
   }
   gl_FragData[0] = vec4(texCoord.x >= -1.0 ? live : 1.0); // (texCoord: keeps the input)

@@ -10,6 +10,7 @@
 // TET_START_IN_EYE_TET): on a software rasterizer a branch on a uniform
 // still costs both sides in every step.
 //TET::Common
+//TET::SideTests
 //TET::PreIntegration
 uniform isamplerBuffer tetNeighbors; // neighbour opposite each vertex, ascending ids;
                                      // -1 boundary, -2 boundary on the convex hull
@@ -19,7 +20,7 @@ uniform isamplerBuffer tetXor;       // XOR of the four vertex ids per tet
 uniform isamplerBuffer tetBoundary;
 uniform sampler2D tetEntry;          // (face + 1, t), read only where the entry pass wrote
 uniform sampler2D tetAccum;          // premultiplied colour so far
-uniform sampler2D tetState;          // (t resume, max scalar, steps, done)
+uniform sampler2D tetState;          // TET_STATE_* channels
 uniform int tetEyeTet;
 uniform ivec2 tetEyeVertices01;      // the eye tet's vertices, positively oriented
 uniform ivec2 tetEyeVertices23;
@@ -191,7 +192,7 @@ void main()
   vec4 entry = texelFetch(tetEntry, px, 0);
   bool hasEntry = entry.x > 0.5 && texCoord.x >= -1.0;
 #endif
-  if (state.w > 0.5 || !hasEntry)
+  if (state[TET_STATE_DONE] > 0.5 || !hasEntry)
   {
     gl_FragData[0] = acc;
     gl_FragData[1] = state;
@@ -239,7 +240,9 @@ void main()
       vec3 left = mix(tetStartPoint, origin, leaveT);
       float resumeT = dot(left - origin, direction) / dot(direction, direction);
       gl_FragData[0] = acc;
-      gl_FragData[1] = vec4(resumeT - tetPeelTolerance, state.y, state.z, 0.0);
+      state[TET_STATE_RESUME] = resumeT - tetPeelTolerance;
+      state[TET_STATE_DONE] = 0.0;
+      gl_FragData[1] = state;
       return;
     }
   }
@@ -280,8 +283,8 @@ void main()
   int interval = tetFindInterval(sIn);
 #endif
 
-  float smax = state.y;
-  float steps = state.z;
+  float smax = state[TET_STATE_MAX_SCALAR];
+  float steps = state[TET_STATE_STEPS];
   float resume = 2.0;
   bool done = false;
   // Steps in a row that did not move along the ray; past 32 it stays, and
@@ -353,6 +356,9 @@ void main()
   }
   // A ray still walking after tetMaxSteps (a malformed mesh) ends here.
   gl_FragData[0] = acc;
-  steps += float(min(step + 1, tetMaxSteps));
-  gl_FragData[1] = vec4(resume, smax, steps, (done || resume > 1.5) ? 1.0 : 0.0);
+  state[TET_STATE_RESUME] = resume;
+  state[TET_STATE_MAX_SCALAR] = smax;
+  state[TET_STATE_STEPS] = steps + float(min(step + 1, tetMaxSteps));
+  state[TET_STATE_DONE] = (done || resume > 1.5) ? 1.0 : 0.0;
+  gl_FragData[1] = state;
 }
