@@ -246,6 +246,31 @@ void vtkGPUTetraRayCastMapper::ReleaseGraphicsResources(vtkWindow* window)
 }
 
 //------------------------------------------------------------------------------
+// One frame: its transforms, where its rays start, and which of the
+// ping-pong targets holds the rays' state now.
+struct vtkGPUTetraRayCastMapper::Frame
+{
+  Internals* GL = nullptr;
+  vtkOpenGLRenderWindow* Context = nullptr;
+  vtkOpenGLState* State = nullptr;
+  vtkTetFrame Transforms;
+  int Width = 0;
+  int Height = 0;
+  // Window depth of an entry at ray parameter t: (t - DepthOrigin) * DepthScale.
+  double DepthOrigin = 0.0;
+  double DepthScale = 1.0;
+  double ResumeStart = TET_NO_SCALAR; // where the first entry pass looks from
+  int EyeTet = -1;                    // the tet holding the eye (perspective)
+  glm::ivec4 EyeVertices = glm::ivec4(0);
+  int StartTet = -1; // an eye on the boundary: where each ray's start walk begins
+  glm::vec3 StartPoint = glm::vec3(0.0f);
+  glm::ivec4 StartVertices = glm::ivec4(0);
+  glm::dmat4 AbsMVP; // for the entry pass's bound on its window positions' rounding
+  int MaxSteps = 0;
+  int Current = 0; // WalkFBO[Current]: the accumulated colour and the state
+};
+
+//------------------------------------------------------------------------------
 void vtkGPUTetraRayCastMapper::RenderVolume(
   vtkRenderer* ren, vtkVolume* vol, vtkOpenGLRenderWindow* context)
 {
@@ -274,20 +299,54 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
   gl.Depth->Capture(context, originX, originY, width, height);
   gl.OpaqueDepth = gl.Depth->GetTexture();
 
-  vtkCamera* camera = ren->GetActiveCamera();
-  const vtkTetFrame frames = vtkTetFrame::Compute(
+  Frame frame;
+  frame.GL = &gl;
+  frame.Context = context;
+  frame.State = ostate;
+  frame.Transforms = vtkTetFrame::Compute(
     ren, vol, this->Buffers->GetCenter(), this->Buffers->GetScale(), width, height);
-  const glm::dmat4& mvp = frames.MVP;
+  frame.Width = width;
+  frame.Height = height;
+  this->ComputeRayStarts(ren->GetActiveCamera(), frame);
 
+  const vtkTetGLUtilities::ScopedState saved(ostate);
+  glDepthRange(0.0, 1.0); // the entry pass's depth ordering needs all of it
+  // The renderer's scissor box is in window pixels; our targets start at 0.
+  ostate->PushFramebufferBindings();
+  ostate->vtkglViewport(0, 0, width, height);
+  ostate->vtkglDisable(GL_BLEND);
+  ostate->vtkglDisable(GL_CULL_FACE);
+  ostate->vtkglDisable(GL_SCISSOR_TEST);
+
+  this->ClearRays(frame);
+  if (frame.EyeTet >= 0 || frame.StartTet >= 0)
+  {
+    this->RunWalkPass(frame, true);
+  }
+  this->RunPeelLoop(frame);
+  if (this->CollectStatistics)
+  {
+    this->CountTetsVisited(frame);
+  }
+
+  // Over the scene, in the renderer's viewport.
+  ostate->PopFramebufferBindings();
+  ostate->vtkglViewport(originX, originY, width, height);
+  gl.Composite->Render(context, gl.Accum[frame.Current], gl.State[frame.Current],
+    TET_STATE_MAX_SCALAR, this->Table);
+  this->ForgetRenderProblems();
+  vtkOpenGLCheckErrorMacro("failed after vtkGPUTetraRayCastMapper::RenderVolume");
+}
+
+//------------------------------------------------------------------------------
+void vtkGPUTetraRayCastMapper::ComputeRayStarts(vtkCamera* camera, Frame& frame)
+{
+  Internals& gl = *frame.GL;
+  const vtkTetFrame& frames = frame.Transforms;
+  const glm::dmat4& mvp = frames.MVP;
   // Where t = 0 (near plane) and t = 1 (far plane) put the eye and the mesh.
   const bool parallel = camera->GetParallelProjection() != 0;
   double depthOrigin = 0.0;
-  double resumeStart = -3.0e38;
-  int eyeTet = -1;
-  glm::ivec4 eyeVertices(0);
-  glm::vec3 startPoint(0.0f);
-  int startTet = -1;
-  glm::ivec4 startVertices(0);
   if (!parallel)
   {
     const double* range = camera->GetClippingRange();
@@ -296,7 +355,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     // within rounding of a boundary face enters it at the eye's t, give or
     // take rounding, and must not lose it (nothing behind the eye passes
     // the entry test unless the eye is on that face to rounding).
-    resumeStart = depthOrigin - 2e-5;
+    frame.ResumeStart = depthOrigin - TET_PEEL_TOLERANCE;
     const double eyeData[3] = { frames.EyeData.x, frames.EyeData.y, frames.EyeData.z };
     // An eye on the mesh's boundary to rounding sees the faces there
     // edge-on, and in float neither the entry pass nor the eye tet's test
@@ -320,23 +379,23 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
       cache.Eye = frames.EyeData;
       cache.Mesh = this->Mesh->GetMTime();
     }
-    startTet = frames.Eye.w > 0.0 ? static_cast<int>(cache.Tet) : -1;
-    if (startTet >= 0)
+    frame.StartTet = frames.Eye.w > 0.0 ? static_cast<int>(cache.Tet) : -1;
+    if (frame.StartTet >= 0)
     {
       const glm::dvec3 center(
         this->Buffers->GetCenter()[0], this->Buffers->GetCenter()[1], this->Buffers->GetCenter()[2]);
-      startPoint = glm::vec3((cache.Moved - center) / this->Buffers->GetScale());
-      const auto& v = this->Mesh->GetTets()[startTet];
-      startVertices = glm::ivec4(v[0], v[1], v[2], v[3]);
+      frame.StartPoint = glm::vec3((cache.Moved - center) / this->Buffers->GetScale());
+      const auto& v = this->Mesh->GetTets()[frame.StartTet];
+      frame.StartVertices = glm::ivec4(v[0], v[1], v[2], v[3]);
     }
-    eyeTet = frames.Eye.w > 0.0
+    frame.EyeTet = frames.Eye.w > 0.0
       ? static_cast<int>(this->Mesh->FindTet(eyeData, gl.EyeTetHint))
       : -1;
-    if (eyeTet >= 0)
+    if (frame.EyeTet >= 0)
     {
-      gl.EyeTetHint = eyeTet;
-      const auto& v = this->Mesh->GetTets()[eyeTet];
-      eyeVertices = glm::ivec4(v[0], v[1], v[2], v[3]);
+      gl.EyeTetHint = frame.EyeTet;
+      const auto& v = this->Mesh->GetTets()[frame.EyeTet];
+      frame.EyeVertices = glm::ivec4(v[0], v[1], v[2], v[3]);
     }
   }
   else
@@ -351,125 +410,190 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     }
     depthOrigin = tmin - 1e-3 * (1.0 - tmin);
   }
-  const double depthScale = 1.0 / (1.0 - depthOrigin);
-  glm::dmat4 absMVP; // for the entry pass's bound on its window positions' rounding
+  frame.DepthOrigin = depthOrigin;
+  frame.DepthScale = 1.0 / (1.0 - depthOrigin);
   for (int c = 0; c < 4; ++c)
   {
-    absMVP[c] = glm::abs(mvp[c]);
+    frame.AbsMVP[c] = glm::abs(mvp[c]);
   }
-  const glm::vec4 eyeHomogeneous(frames.Eye);
   const vtkIdType numTets = this->Mesh->GetNumberOfTets();
-  const int maxSteps = this->MaximumStepsPerRay > 0
+  frame.MaxSteps = this->MaximumStepsPerRay > 0
     ? this->MaximumStepsPerRay
     : static_cast<int>(std::min<double>(static_cast<double>(numTets) + 16.0,
         std::max(4096.0, 64.0 * std::cbrt(static_cast<double>(numTets)))));
+}
 
-  const vtkTetGLUtilities::ScopedState saved(ostate);
-  glDepthRange(0.0, 1.0); // the entry pass's depth ordering needs all of it
-  // The renderer's scissor box is in window pixels; our targets start at 0.
-  ostate->PushFramebufferBindings();
-  ostate->vtkglViewport(0, 0, width, height);
-  ostate->vtkglDisable(GL_BLEND);
-  ostate->vtkglDisable(GL_CULL_FACE);
-  ostate->vtkglDisable(GL_SCISSOR_TEST);
-
-  // Start state: nothing composited, resume from the eye (or anywhere).
-  int cur = 0;
-  gl.WalkFBO[cur]->Bind();
-  gl.WalkFBO[cur]->ActivateDrawBuffers(1);
+//------------------------------------------------------------------------------
+void vtkGPUTetraRayCastMapper::ClearRays(Frame& frame)
+{
+  // Nothing composited; every ray resumes from the eye (or anywhere).
+  Internals& gl = *frame.GL;
+  vtkOpenGLState* ostate = frame.State;
+  frame.Current = 0;
+  gl.WalkFBO[frame.Current]->Bind();
+  gl.WalkFBO[frame.Current]->ActivateDrawBuffers(1);
   ostate->vtkglClearColor(0, 0, 0, 0);
   ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
-  gl.WalkFBO[cur]->ActivateDrawBuffer(1);
-  ostate->vtkglClearColor(static_cast<float>(resumeStart), -3.0e38f, 0, 0);
+  gl.WalkFBO[frame.Current]->ActivateDrawBuffer(1);
+  float state[4];
+  state[TET_STATE_RESUME] = static_cast<float>(frame.ResumeStart);
+  state[TET_STATE_MAX_SCALAR] = static_cast<float>(TET_NO_SCALAR);
+  state[TET_STATE_STEPS] = 0.0f;
+  state[TET_STATE_DONE] = 0.0f;
+  ostate->vtkglClearColor(state[0], state[1], state[2], state[3]);
   ostate->vtkglClear(GL_COLOR_BUFFER_BIT);
+}
 
-  auto runWalk = [&](bool fromEye) {
-    vtkOpenGLQuadHelper& quad = *gl.WalkQuad[fromEye ? 1 : 0];
-    vtkShaderProgram* walk = quad.Program;
-    const int next = 1 - cur;
-    if (!fromEye)
-    {
-      // Rays without an entry face keep their state: copied, and the walk
-      // runs only where the entry pass left a depth below 1 (the quad at
-      // depth 1, GL_GREATER), so the rasterizer's early depth test skips
-      // the shader for every other pixel.
-      gl.WalkFBO[cur]->Bind(GL_READ_FRAMEBUFFER);
-      gl.WalkFBO[next]->Bind(GL_DRAW_FRAMEBUFFER);
-      // In this order: vtkOpenGLState's draw-buffer cache compares the first
-      // buffer only, so the first blit may still write both attachments (the
-      // second then puts the state right), and ending on attachment 1 makes
-      // the walk's ActivateDrawBuffers(2) below reach GL (after attachment 0
-      // it was skipped, and the walk wrote no state).
-      for (int i = 0; i < 2; ++i)
-      {
-        gl.WalkFBO[cur]->ActivateReadBuffer(i);
-        gl.WalkFBO[next]->ActivateDrawBuffer(i);
-        ostate->vtkglBlitFramebuffer(
-          0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-      }
-    }
-    gl.WalkFBO[next]->Bind();
-    gl.WalkFBO[next]->ActivateDrawBuffers(2);
-    if (fromEye)
-    {
-      ostate->vtkglDisable(GL_DEPTH_TEST);
-    }
-    else
-    {
-      ostate->vtkglEnable(GL_DEPTH_TEST);
-      ostate->vtkglDepthFunc(GL_GREATER);
-      ostate->vtkglDepthMask(GL_FALSE);
-      glDepthRange(1.0, 1.0);
-    }
-    context->GetShaderCache()->ReadyShaderProgram(walk);
-    quad.VAO->Bind();
-    this->Buffers->Activate(walk);
-    this->Table->Activate(walk);
-    gl.Accum[cur]->Activate();
-    gl.State[cur]->Activate();
-    gl.Entry->Activate();
-    gl.OpaqueDepth->Activate();
-    walk->SetUniformi("tetAccum", gl.Accum[cur]->GetTextureUnit());
-    walk->SetUniformi("tetState", gl.State[cur]->GetTextureUnit());
-    walk->SetUniformi("tetEntry", gl.Entry->GetTextureUnit());
-    walk->SetUniformi("tetOpaqueDepth", gl.OpaqueDepth->GetTextureUnit());
-    frames.SetRayUniforms(walk);
-    frames.SetLengthUniforms(walk);
-    walk->SetUniformi("tetEyeTet", eyeTet);
-    const int ev01[2] = { eyeVertices.x, eyeVertices.y };
-    const int ev23[2] = { eyeVertices.z, eyeVertices.w };
-    walk->SetUniform2i("tetEyeVertices01", ev01);
-    walk->SetUniform2i("tetEyeVertices23", ev23);
-    walk->SetUniform3f("tetStartPoint", glm::value_ptr(startPoint));
-    walk->SetUniformi("tetStartTet", startTet);
-    const int sv01[2] = { startVertices.x, startVertices.y };
-    const int sv23[2] = { startVertices.z, startVertices.w };
-    walk->SetUniform2i("tetStartVertices01", sv01);
-    walk->SetUniform2i("tetStartVertices23", sv23);
-    walk->SetUniformi("tetMaxSteps", maxSteps);
-    walk->SetUniformf("tetOpacityThreshold", static_cast<float>(this->OpacityThreshold));
-    walk->SetUniformf("tetPeelTolerance", 2e-5f);
-    quad.Render();
-    glDepthRange(0.0, 1.0); // the entry pass's (the scene's comes back with `saved`)
-    gl.Accum[cur]->Deactivate();
-    gl.State[cur]->Deactivate();
-    gl.Entry->Deactivate();
-    gl.OpaqueDepth->Deactivate();
-    this->Table->Deactivate();
-    this->Buffers->Deactivate();
-    cur = next;
-    ++this->LastPasses;
-  };
-
-  if (eyeTet >= 0 || startTet >= 0)
+//------------------------------------------------------------------------------
+void vtkGPUTetraRayCastMapper::RunWalkPass(Frame& frame, bool fromEye)
+{
+  Internals& gl = *frame.GL;
+  vtkOpenGLState* ostate = frame.State;
+  const int width = frame.Width;
+  const int height = frame.Height;
+  const int cur = frame.Current;
+  vtkOpenGLQuadHelper& quad = *gl.WalkQuad[fromEye ? 1 : 0];
+  vtkShaderProgram* walk = quad.Program;
+  const int next = 1 - cur;
+  if (!fromEye)
   {
-    runWalk(true);
+    // Rays without an entry face keep their state: copied, and the walk
+    // runs only where the entry pass left a depth below 1 (the quad at
+    // depth 1, GL_GREATER), so the rasterizer's early depth test skips
+    // the shader for every other pixel.
+    gl.WalkFBO[cur]->Bind(GL_READ_FRAMEBUFFER);
+    gl.WalkFBO[next]->Bind(GL_DRAW_FRAMEBUFFER);
+    // In this order: vtkOpenGLState's draw-buffer cache compares the first
+    // buffer only, so the first blit may still write both attachments (the
+    // second then puts the state right), and ending on attachment 1 makes
+    // the walk's ActivateDrawBuffers(2) below reach GL (after attachment 0
+    // it was skipped, and the walk wrote no state).
+    for (int i = 0; i < 2; ++i)
+    {
+      gl.WalkFBO[cur]->ActivateReadBuffer(i);
+      gl.WalkFBO[next]->ActivateDrawBuffer(i);
+      ostate->vtkglBlitFramebuffer(
+        0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
   }
+  gl.WalkFBO[next]->Bind();
+  gl.WalkFBO[next]->ActivateDrawBuffers(2);
+  if (fromEye)
+  {
+    ostate->vtkglDisable(GL_DEPTH_TEST);
+  }
+  else
+  {
+    ostate->vtkglEnable(GL_DEPTH_TEST);
+    ostate->vtkglDepthFunc(GL_GREATER);
+    ostate->vtkglDepthMask(GL_FALSE);
+    glDepthRange(1.0, 1.0);
+  }
+  frame.Context->GetShaderCache()->ReadyShaderProgram(walk);
+  quad.VAO->Bind();
+  this->Buffers->Activate(walk);
+  this->Table->Activate(walk);
+  gl.Accum[cur]->Activate();
+  gl.State[cur]->Activate();
+  gl.Entry->Activate();
+  gl.OpaqueDepth->Activate();
+  walk->SetUniformi("tetAccum", gl.Accum[cur]->GetTextureUnit());
+  walk->SetUniformi("tetState", gl.State[cur]->GetTextureUnit());
+  walk->SetUniformi("tetEntry", gl.Entry->GetTextureUnit());
+  walk->SetUniformi("tetOpaqueDepth", gl.OpaqueDepth->GetTextureUnit());
+  frame.Transforms.SetRayUniforms(walk);
+  frame.Transforms.SetLengthUniforms(walk);
+  walk->SetUniformi("tetEyeTet", frame.EyeTet);
+  const glm::ivec4& ev = frame.EyeVertices;
+  const int ev01[2] = { ev.x, ev.y };
+  const int ev23[2] = { ev.z, ev.w };
+  walk->SetUniform2i("tetEyeVertices01", ev01);
+  walk->SetUniform2i("tetEyeVertices23", ev23);
+  walk->SetUniform3f("tetStartPoint", glm::value_ptr(frame.StartPoint));
+  walk->SetUniformi("tetStartTet", frame.StartTet);
+  const glm::ivec4& sv = frame.StartVertices;
+  const int sv01[2] = { sv.x, sv.y };
+  const int sv23[2] = { sv.z, sv.w };
+  walk->SetUniform2i("tetStartVertices01", sv01);
+  walk->SetUniform2i("tetStartVertices23", sv23);
+  walk->SetUniformi("tetMaxSteps", frame.MaxSteps);
+  walk->SetUniformf("tetOpacityThreshold", static_cast<float>(this->OpacityThreshold));
+  walk->SetUniformf("tetPeelTolerance", static_cast<float>(TET_PEEL_TOLERANCE));
+  quad.Render();
+  glDepthRange(0.0, 1.0); // the entry pass's (the scene's comes back with `saved`)
+  gl.Accum[cur]->Deactivate();
+  gl.State[cur]->Deactivate();
+  gl.Entry->Deactivate();
+  gl.OpaqueDepth->Deactivate();
+  this->Table->Deactivate();
+  this->Buffers->Deactivate();
+  frame.Current = next;
+  ++this->LastPasses;
+}
 
+//------------------------------------------------------------------------------
+bool vtkGPUTetraRayCastMapper::RunEntryPass(Frame& frame, int listed)
+{
+  Internals& gl = *frame.GL;
+  vtkOpenGLState* ostate = frame.State;
+  const int cur = frame.Current;
+  vtkShaderProgram* entry = gl.EntryProgram[listed > 0 ? 1 : 0];
+  gl.EntryFBO->Bind();
+  gl.EntryFBO->ActivateDrawBuffers(1);
+  ostate->vtkglEnable(GL_DEPTH_TEST);
+  ostate->vtkglDepthFunc(GL_LESS);
+  ostate->vtkglDepthMask(GL_TRUE);
+  ostate->vtkglClearColor(0, 0, 0, 0);
+  ostate->vtkglClearDepth(1.0);
+  ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  frame.Context->GetShaderCache()->ReadyShaderProgram(entry);
+  this->Buffers->Activate(entry);
+  gl.State[cur]->Activate();
+  gl.OpaqueDepth->Activate();
+  if (listed > 0)
+  {
+    gl.Mask->Activate(entry);
+  }
+  entry->SetUniformi("tetState", gl.State[cur]->GetTextureUnit());
+  entry->SetUniformi("tetOpaqueDepth", gl.OpaqueDepth->GetTextureUnit());
+  vtkTetGLUtilities::SetUniformMatrix(entry, "tetEntryMVP", frame.Transforms.MVP);
+  vtkTetGLUtilities::SetUniformMatrix(entry, "tetEntryAbsMVP", frame.AbsMVP);
+  const glm::vec4 eyeHomogeneous(frame.Transforms.Eye);
+  entry->SetUniform4f("tetEntryEye", glm::value_ptr(eyeHomogeneous));
+  entry->SetUniformf("tetGrowPixels", gl.GrowPixels);
+  frame.Transforms.SetRayUniforms(entry);
+  entry->SetUniformf("tetDepthOrigin", static_cast<float>(frame.DepthOrigin));
+  entry->SetUniformf("tetDepthScale", static_cast<float>(frame.DepthScale));
+  gl.EmptyVAO->Bind();
+  // No near/far clipping: entries between the eye and the near plane (or
+  // behind it, in parallel projection) start rays for a camera inside.
+  glEnable(GL_DEPTH_CLAMP);
+  ++this->LastEntryPasses;
   const GLsizei faceVertices = static_cast<GLsizei>(3 * this->Buffers->GetNumberOfBoundaryFaces());
+  glBeginQuery(GL_SAMPLES_PASSED, gl.Query);
+  glDrawArrays(GL_TRIANGLES, 0, listed > 0 ? 3 * listed : faceVertices);
+  glEndQuery(GL_SAMPLES_PASSED);
+  glDisable(GL_DEPTH_CLAMP);
+  gl.EmptyVAO->Release();
+  if (listed > 0)
+  {
+    gl.Mask->Deactivate();
+  }
+  gl.State[cur]->Deactivate();
+  gl.OpaqueDepth->Deactivate();
+  this->Buffers->Deactivate();
+  GLuint samples = 0;
+  glGetQueryObjectuiv(gl.Query, GL_QUERY_RESULT, &samples);
+  return samples > 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkGPUTetraRayCastMapper::RunPeelLoop(Frame& frame)
+{
+  Internals& gl = *frame.GL;
   this->LastPeelLimitReached = false;
-  gl.Mask->BeginFrame(this->Mesh, this->Buffers->GetCenter(), this->Buffers->GetScale(), mvp,
-    frames.Eye, width, height, gl.GrowPixels);
+  gl.Mask->BeginFrame(this->Mesh, this->Buffers->GetCenter(), this->Buffers->GetScale(),
+    frame.Transforms.MVP, frame.Transforms.Eye, frame.Width, frame.Height, gl.GrowPixels);
   gl.Mask->SetListing(this->EntryFaceLists == ENTRY_FACE_LISTS_ON ||
     (this->EntryFaceLists == ENTRY_FACE_LISTS_AUTOMATIC && gl.SoftwareRasterizer));
   for (int peel = 0;; ++peel)
@@ -478,8 +602,10 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     // its convex hull can enter again: the pass draws the faces near them
     // (listed, -1: all), and without any the frame is complete.  (Listing
     // the first pass's faces too, the front ones, saved nothing measurable.)
-    const int listed = peel > 0 ? gl.Mask->ListFaces(context, gl.State[cur], gl.Entry) : -1;
-    ostate->vtkglViewport(0, 0, width, height);
+    const int listed = peel > 0
+      ? gl.Mask->ListFaces(frame.Context, gl.State[frame.Current], gl.Entry)
+      : -1;
+    frame.State->vtkglViewport(0, 0, frame.Width, frame.Height);
     if (listed == 0)
     {
       break;
@@ -503,79 +629,31 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
       }
       break;
     }
-    vtkShaderProgram* entry = gl.EntryProgram[listed > 0 ? 1 : 0];
     // Entry: the nearest front boundary face beyond each ray's last exit.
-    gl.EntryFBO->Bind();
-    gl.EntryFBO->ActivateDrawBuffers(1);
-    ostate->vtkglEnable(GL_DEPTH_TEST);
-    ostate->vtkglDepthFunc(GL_LESS);
-    ostate->vtkglDepthMask(GL_TRUE);
-    ostate->vtkglClearColor(0, 0, 0, 0);
-    ostate->vtkglClearDepth(1.0);
-    ostate->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    context->GetShaderCache()->ReadyShaderProgram(entry);
-    this->Buffers->Activate(entry);
-    gl.State[cur]->Activate();
-    gl.OpaqueDepth->Activate();
-    if (listed > 0)
-    {
-      gl.Mask->Activate(entry);
-    }
-    entry->SetUniformi("tetState", gl.State[cur]->GetTextureUnit());
-    entry->SetUniformi("tetOpaqueDepth", gl.OpaqueDepth->GetTextureUnit());
-    vtkTetGLUtilities::SetUniformMatrix(entry, "tetEntryMVP", mvp);
-    vtkTetGLUtilities::SetUniformMatrix(entry, "tetEntryAbsMVP", absMVP);
-    entry->SetUniform4f("tetEntryEye", glm::value_ptr(eyeHomogeneous));
-    entry->SetUniformf("tetGrowPixels", gl.GrowPixels);
-    frames.SetRayUniforms(entry);
-    entry->SetUniformf("tetDepthOrigin", static_cast<float>(depthOrigin));
-    entry->SetUniformf("tetDepthScale", static_cast<float>(depthScale));
-    gl.EmptyVAO->Bind();
-    // No near/far clipping: entries between the eye and the near plane (or
-    // behind it, in parallel projection) start rays for a camera inside.
-    glEnable(GL_DEPTH_CLAMP);
-    ++this->LastEntryPasses;
-    glBeginQuery(GL_SAMPLES_PASSED, gl.Query);
-    glDrawArrays(GL_TRIANGLES, 0, listed > 0 ? 3 * listed : faceVertices);
-    glEndQuery(GL_SAMPLES_PASSED);
-    glDisable(GL_DEPTH_CLAMP);
-    gl.EmptyVAO->Release();
-    if (listed > 0)
-    {
-      gl.Mask->Deactivate();
-    }
-    gl.State[cur]->Deactivate();
-    gl.OpaqueDepth->Deactivate();
-    this->Buffers->Deactivate();
-    GLuint samples = 0;
-    glGetQueryObjectuiv(gl.Query, GL_QUERY_RESULT, &samples);
-    if (samples == 0)
+    if (!this->RunEntryPass(frame, listed))
     {
       break;
     }
-    runWalk(false);
+    this->RunWalkPass(frame, false);
   }
+}
 
-  if (this->CollectStatistics)
+//------------------------------------------------------------------------------
+void vtkGPUTetraRayCastMapper::CountTetsVisited(Frame& frame)
+{
+  Internals& gl = *frame.GL;
+  std::vector<float> steps(static_cast<size_t>(frame.Width) * frame.Height);
+  gl.WalkFBO[frame.Current]->Bind(GL_READ_FRAMEBUFFER);
+  gl.WalkFBO[frame.Current]->ActivateReadBuffer(1);
+  // GL_RED, GL_GREEN, GL_BLUE and GL_ALPHA are consecutive.
+  vtkTetGLUtilities::ReadPixels(frame.State, frame.Width, frame.Height, GL_RED + TET_STATE_STEPS,
+    GL_FLOAT, steps.data(), 4);
+  double total = 0.0;
+  for (float s : steps)
   {
-    std::vector<float> steps(static_cast<size_t>(width) * height);
-    gl.WalkFBO[cur]->Bind(GL_READ_FRAMEBUFFER);
-    gl.WalkFBO[cur]->ActivateReadBuffer(1);
-    vtkTetGLUtilities::ReadPixels(ostate, width, height, GL_BLUE, GL_FLOAT, steps.data(), 4);
-    double total = 0.0;
-    for (float s : steps)
-    {
-      total += s;
-    }
-    this->LastTetsVisited = static_cast<vtkIdType>(total);
+    total += s;
   }
-
-  // Over the scene, in the renderer's viewport.
-  ostate->PopFramebufferBindings();
-  ostate->vtkglViewport(originX, originY, width, height);
-  gl.Composite->Render(context, gl.Accum[cur], gl.State[cur], TET_STATE_MAX_SCALAR, this->Table);
-  this->ForgetRenderProblems();
-  vtkOpenGLCheckErrorMacro("failed after vtkGPUTetraRayCastMapper::RenderVolume");
+  this->LastTetsVisited = static_cast<vtkIdType>(total);
 }
 
 //------------------------------------------------------------------------------

@@ -42,6 +42,8 @@
 
 #include <memory> // For std::unique_ptr
 
+class vtkCamera;
+
 class VTKRENDERINGTETVOLUME_EXPORT vtkGPUTetraRayCastMapper : public vtkTetVolumeMapper
 {
 public:
@@ -125,6 +127,15 @@ private:
 
   class Internals;
   std::unique_ptr<Internals> Impl;
+
+  // RenderVolume's steps, in order (the frame's state is in the .cxx).
+  struct Frame;
+  void ComputeRayStarts(vtkCamera* camera, Frame& frame);
+  void ClearRays(Frame& frame);
+  void RunWalkPass(Frame& frame, bool fromEye);
+  bool RunEntryPass(Frame& frame, int listed); // false: no ray found an entry
+  void RunPeelLoop(Frame& frame);
+  void CountTetsVisited(Frame& frame);
 };
 
 #endif
