@@ -57,6 +57,7 @@ set(classes
 set(private_classes
   vtkTetFrame
   vtkTetGLUtilities
+  vtkTetKdTree
   vtkTetRayCastEntryMask
   vtkTetScalarMerge
   )

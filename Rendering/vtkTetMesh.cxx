@@ -11,6 +11,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkTetKdTree.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <glm/glm.hpp>
@@ -551,79 +552,15 @@ void vtkTetMesh::FindHullFaces()
   {
     pts[i] = point(ids[i]);
   }
-  struct Node
-  {
-    glm::dvec3 Centre, Half;
-    int Begin, End, Child; // children Child and Child + 1; -1: a leaf
-  };
-  std::vector<Node> nodes;
-  nodes.push_back({ glm::dvec3(0.0), glm::dvec3(0.0), 0, static_cast<int>(pts.size()), -1 });
-  for (size_t i = 0; i < nodes.size(); ++i)
-  {
-    const int begin = nodes[i].Begin;
-    const int end = nodes[i].End;
-    glm::dvec3 lo = pts[begin];
-    glm::dvec3 hi = lo;
-    for (int j = begin; j < end; ++j)
-    {
-      lo = glm::min(lo, pts[j]);
-      hi = glm::max(hi, pts[j]);
-    }
-    nodes[i].Centre = 0.5 * (lo + hi);
-    nodes[i].Half = 0.5 * (hi - lo);
-    if (end - begin <= 16)
-    {
-      continue;
-    }
-    const glm::dvec3 extent = hi - lo;
-    const int axis =
-      extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
-    const int mid = begin + (end - begin) / 2;
-    std::nth_element(pts.begin() + begin, pts.begin() + mid, pts.begin() + end,
-      [axis](const glm::dvec3& u, const glm::dvec3& v) { return u[axis] < v[axis]; });
-    nodes[i].Child = static_cast<int>(nodes.size());
-    nodes.push_back({ glm::dvec3(0.0), glm::dvec3(0.0), begin, mid, -1 });
-    nodes.push_back({ glm::dvec3(0.0), glm::dvec3(0.0), mid, end, -1 });
-  }
+  vtkTetKdTree tree;
+  tree.Build(std::move(pts));
+  const glm::dvec3 centre = tree.GetCentre();
   const double size =
-    std::max(2.0 * glm::length(nodes[0].Half), std::numeric_limits<double>::min());
+    std::max(2.0 * glm::length(tree.GetHalfSize()), std::numeric_limits<double>::min());
   // A bound on the work, for meshes whose sides defeat both: past it the
   // faces left stay unmarked, which only means rays leaving there look
   // further.
   double budget = 2.0e8;
-  std::vector<int> stack;
-  auto onHull = [&](const glm::dvec3& n, const glm::dvec3& a, double limit) {
-    stack.assign(1, 0);
-    while (!stack.empty())
-    {
-      const Node& node = nodes[stack.back()];
-      stack.pop_back();
-      if (glm::dot(n, node.Centre - a) + glm::dot(glm::abs(n), node.Half) <= limit)
-      {
-        continue; // all behind the plane
-      }
-      if (node.Child < 0)
-      {
-        budget -= node.End - node.Begin;
-        for (int j = node.Begin; j < node.End; ++j)
-        {
-          if (glm::dot(n, pts[j] - a) > limit)
-          {
-            return false;
-          }
-        }
-        continue;
-      }
-      // The child reaching further in front last on the stack: popped first.
-      const Node& c0 = nodes[node.Child];
-      const Node& c1 = nodes[node.Child + 1];
-      const bool firstFurther = glm::dot(n, c0.Centre - a) + glm::dot(glm::abs(n), c0.Half) >
-        glm::dot(n, c1.Centre - a) + glm::dot(glm::abs(n), c1.Half);
-      stack.push_back(firstFurther ? node.Child + 1 : node.Child);
-      stack.push_back(firstFurther ? node.Child : node.Child + 1);
-    }
-    return true;
-  };
   // Verdicts by plane (unit normal and offset, relative to the size, in
   // steps of 2^-33: far below the 1e-9 the test allows).
   std::map<std::array<long long, 4>, bool> planes;
@@ -642,10 +579,10 @@ void vtkTetMesh::FindHullFaces()
     const double scale = 8589934592.0; // 2^33
     const std::array<long long, 4> key = { std::llround(unit.x * scale),
       std::llround(unit.y * scale), std::llround(unit.z * scale),
-      std::llround(glm::dot(unit, a - nodes[0].Centre) / size * scale) };
+      std::llround(glm::dot(unit, a - centre) / size * scale) };
     auto found = planes.find(key);
     const bool hull =
-      found != planes.end() ? found->second : (planes[key] = onHull(unit, a, 1e-9 * size));
+      found != planes.end() ? found->second : (planes[key] = tree.AllBehind(unit, a, 1e-9 * size, budget));
     if (hull)
     {
       this->HullFaces[i] = 1;

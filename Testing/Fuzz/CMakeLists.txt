@@ -13,7 +13,8 @@ set(src "${CMAKE_CURRENT_SOURCE_DIR}/../../Rendering")
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/vtkRenderingTetVolumeModule.h"
   "#ifndef vtkRenderingTetVolumeModule_h\n#define vtkRenderingTetVolumeModule_h\n"
   "#define VTKRENDERINGTETVOLUME_EXPORT\n#endif\n")
-add_executable(FuzzTetMesh FuzzTetMesh.cxx "${src}/vtkTetMesh.cxx" "${src}/vtkMPVONCVisibilitySort.cxx")
+add_executable(FuzzTetMesh FuzzTetMesh.cxx "${src}/vtkTetMesh.cxx" "${src}/vtkTetKdTree.cxx"
+  "${src}/vtkMPVONCVisibilitySort.cxx")
 target_include_directories(FuzzTetMesh PRIVATE "${CMAKE_CURRENT_BINARY_DIR}" "${src}")
 target_compile_options(FuzzTetMesh PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined
   -fno-sanitize-recover=undefined)
