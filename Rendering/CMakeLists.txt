@@ -60,6 +60,7 @@ set(private_classes
   vtkTetKdTree
   vtkTetRayCastEntryMask
   vtkTetScalarMerge
+  vtkTetSegmentIntegral
   )
 set(private_headers
   vtkTetGLM.h

@@ -23,6 +23,7 @@
 #include "vtkTetOpaqueDepth.h"
 #include "vtkTetPreIntegrationTable.h"
 #include "vtkTetSharedConstants.h"
+#include "vtkTetTransferFunction.h"
 #include "vtkTextureObject.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVisibilitySort.h"
@@ -404,6 +405,7 @@ void vtkGPUCellProjectionMapper::RenderVolume(
   context->GetShaderCache()->ReadyShaderProgram(draw);
   this->Buffers->Activate(draw);
   this->Table->Activate(draw);
+  this->TransferFunction->Activate(draw);
   gl.Order->Activate();
   opaqueDepth->Activate();
   draw->SetUniformi("tetOrder", gl.Order->GetTextureUnit());
@@ -432,6 +434,7 @@ void vtkGPUCellProjectionMapper::RenderVolume(
   gl.EmptyVAO->Release();
   gl.Order->Deactivate();
   opaqueDepth->Deactivate();
+  this->TransferFunction->Deactivate();
   this->Table->Deactivate();
   this->Buffers->Deactivate();
   if (mip)
@@ -444,7 +447,8 @@ void vtkGPUCellProjectionMapper::RenderVolume(
   // Over the scene, in the renderer's viewport.
   ostate->PopFramebufferBindings();
   ostate->vtkglViewport(originX, originY, width, height);
-  gl.Composite->Render(context, gl.Accum, gl.Accum, 0, this->Table); // MIP: max in red
+  gl.Composite->Render(
+    context, gl.Accum, gl.Accum, 0, this->Table, this->TransferFunction); // MIP: max in red
   this->ForgetRenderProblems();
   vtkOpenGLCheckErrorMacro("failed after vtkGPUCellProjectionMapper::RenderVolume");
 }

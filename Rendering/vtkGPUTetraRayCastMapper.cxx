@@ -22,6 +22,7 @@
 #include "vtkTetPreIntegrationTable.h"
 #include "vtkTetRayCastEntryMask.h"
 #include "vtkTetSharedConstants.h"
+#include "vtkTetTransferFunction.h"
 #include "vtkTextureObject.h"
 #include "vtkVolume.h"
 #include "vtkWeakPointer.h"
@@ -333,7 +334,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
   ostate->PopFramebufferBindings();
   ostate->vtkglViewport(originX, originY, width, height);
   gl.Composite->Render(context, gl.Accum[frame.Current], gl.State[frame.Current],
-    TET_STATE_MAX_SCALAR, this->Table);
+    TET_STATE_MAX_SCALAR, this->Table, this->TransferFunction);
   this->ForgetRenderProblems();
   vtkOpenGLCheckErrorMacro("failed after vtkGPUTetraRayCastMapper::RenderVolume");
 }
@@ -493,6 +494,7 @@ void vtkGPUTetraRayCastMapper::RunWalkPass(Frame& frame, bool fromEye)
   quad.VAO->Bind();
   this->Buffers->Activate(walk);
   this->Table->Activate(walk);
+  this->TransferFunction->Activate(walk);
   gl.Accum[cur]->Activate();
   gl.State[cur]->Activate();
   gl.Entry->Activate();
@@ -525,6 +527,7 @@ void vtkGPUTetraRayCastMapper::RunWalkPass(Frame& frame, bool fromEye)
   gl.State[cur]->Deactivate();
   gl.Entry->Deactivate();
   gl.OpaqueDepth->Deactivate();
+  this->TransferFunction->Deactivate();
   this->Table->Deactivate();
   this->Buffers->Deactivate();
   frame.Current = next;

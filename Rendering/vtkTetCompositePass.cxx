@@ -8,6 +8,7 @@
 #include "vtkOpenGLVertexArrayObject.h"
 #include "vtkShaderProgram.h"
 #include "vtkTetPreIntegrationTable.h"
+#include "vtkTetTransferFunction.h"
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
@@ -35,7 +36,8 @@ bool vtkTetCompositePass::Prepare(vtkOpenGLRenderWindow* context, const std::str
 
 //------------------------------------------------------------------------------
 void vtkTetCompositePass::Render(vtkOpenGLRenderWindow* context, vtkTextureObject* image,
-  vtkTextureObject* maxScalars, int channel, vtkTetPreIntegrationTable* table)
+  vtkTextureObject* maxScalars, int channel, vtkTetPreIntegrationTable* table,
+  vtkTetTransferFunction* tf)
 {
   if (!this->Quad || !this->Quad->Program)
   {
@@ -59,7 +61,9 @@ void vtkTetCompositePass::Render(vtkOpenGLRenderWindow* context, vtkTextureObjec
   program->SetUniformi("tetMaxScalars", maxScalars->GetTextureUnit());
   program->SetUniformi("tetMaxScalarChannel", channel);
   table->Activate(program);
+  tf->Activate(program);
   this->Quad->Render();
+  tf->Deactivate();
   table->Deactivate();
   if (second)
   {

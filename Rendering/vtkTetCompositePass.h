@@ -25,6 +25,7 @@
 class vtkOpenGLQuadHelper;
 class vtkOpenGLRenderWindow;
 class vtkTetPreIntegrationTable;
+class vtkTetTransferFunction;
 class vtkTextureObject;
 class vtkWindow;
 
@@ -41,13 +42,15 @@ public:
   /**
    * Blend `image` over the bound framebuffer.  In the maximum intensity
    * variant, the colour comes from the scalar in channel `channel` of
-   * `maxScalars` instead (below -1e38 where the ray met none).  The table is bound even when unused:
-   * samplers of different types left on one unit make the draw fail.
+   * `maxScalars` instead (below -1e38 where the ray met none).  The table
+   * and the transfer function are bound even when unused: samplers of
+   * different types left on one unit make the draw fail.
    * Leaves depth testing and face culling off and blending on, with
    * ONE / ONE_MINUS_SRC_ALPHA: the caller restores the scene's state.
    */
   void Render(vtkOpenGLRenderWindow* context, vtkTextureObject* image,
-    vtkTextureObject* maxScalars, int channel, vtkTetPreIntegrationTable* table);
+    vtkTextureObject* maxScalars, int channel, vtkTetPreIntegrationTable* table,
+    vtkTetTransferFunction* tf);
 
   void ReleaseGraphicsResources(vtkWindow* window);
 

@@ -22,9 +22,9 @@
  * pieces are integrated in parts of depth 64 (after the first, the ray is
  * opaque).
  *
- * The class owns the GPU side (the Psi texture and the interval buffer) and a
- * CPU emulation of the shader's integral, which the unit tests check against
- * the exact double-precision reference.
+ * The class owns the Psi table, on the CPU and as a texture; the transfer
+ * function uploads its own intervals (vtkTetTransferFunction), and
+ * vtkTetSegmentIntegral runs the shader's integral on the CPU.
  */
 
 #ifndef vtkTetPreIntegrationTable_h
@@ -36,8 +36,6 @@
 
 class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
-class vtkTetBufferTexture;
-class vtkTetTransferFunction;
 class vtkTextureObject;
 class vtkWindow;
 
@@ -63,21 +61,15 @@ public:
   static const float* GetPsiTable();
 
   /**
-   * The shader's segment integral, emulated on the CPU: premultiplied colour
-   * and opacity of a segment of world length l whose scalar runs linearly
-   * from sf to sb.  Same algorithm and table as the GPU.
+   * Upload the Psi texture (once per context).  Returns false with an error
+   * if the GL lacks what it needs.
    */
-  static void IntegrateSegment(
-    vtkTetTransferFunction* tf, double sf, double sb, double length, double rgba[4]);
+  bool Update(vtkOpenGLRenderWindow* context);
 
   /**
-   * Upload what changed: the Psi texture once, the intervals when the transfer
-   * function's MTime changed.  Returns false with an error if the GL lacks
-   * what it needs.
+   * Bind the texture and set the table's uniforms of the shaders' integral
+   * (the transfer function's are vtkTetTransferFunction::Activate's).
    */
-  bool Update(vtkOpenGLRenderWindow* context, vtkTetTransferFunction* tf);
-
-  /** Bind the textures and set the uniforms the shaders' integral reads. */
   void Activate(vtkShaderProgram* program);
   void Deactivate();
 
@@ -91,9 +83,6 @@ protected:
   ~vtkTetPreIntegrationTable() override;
 
   vtkSmartPointer<vtkTextureObject> PsiTexture;
-  vtkSmartPointer<vtkTetBufferTexture> Intervals;
-  vtkMTimeType IntervalsTime = 0;
-  int NumberOfIntervals = 0;
 
 private:
   vtkTetPreIntegrationTable(const vtkTetPreIntegrationTable&) = delete;

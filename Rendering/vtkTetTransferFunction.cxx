@@ -2,6 +2,9 @@
 
 #include "vtkColorTransferFunction.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkShaderProgram.h"
+#include "vtkTetBufferTexture.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkVolumeProperty.h"
 
@@ -249,6 +252,55 @@ void vtkTetTransferFunction::Evaluate(
     *attenuation = (1.0 - w) * this->Attenuation[i0] + w * this->Attenuation[i1];
     *opacity = (1.0 - w) * this->Opacity[i0] + w * this->Opacity[i1];
   }
+}
+
+//------------------------------------------------------------------------------
+bool vtkTetTransferFunction::Upload(vtkOpenGLRenderWindow* context)
+{
+  if (!this->IntervalBuffer)
+  {
+    this->IntervalBuffer = vtkSmartPointer<vtkTetBufferTexture>::New();
+  }
+  if (this->IntervalBufferTime != this->GetMTime() || !this->IntervalBuffer->IsReady(context))
+  {
+    if (!this->IntervalBuffer->Upload(
+          context, this->Packed.data(), this->Packed.size() / 4, vtkTetBufferTexture::RGBA32F))
+    {
+      vtkErrorMacro(
+        "Could not upload the transfer function: " << this->IntervalBuffer->GetLastError());
+      return false;
+    }
+    this->IntervalBufferTime = this->GetMTime();
+    this->UploadedIntervals = this->GetNumberOfIntervals();
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkTetTransferFunction::Activate(vtkShaderProgram* program)
+{
+  this->IntervalBuffer->Activate();
+  program->SetUniformi("tetTFIntervals", this->IntervalBuffer->GetTextureUnit());
+  program->SetUniformi("tetTFIntervalCount", this->UploadedIntervals);
+}
+
+//------------------------------------------------------------------------------
+void vtkTetTransferFunction::Deactivate()
+{
+  if (this->IntervalBuffer)
+  {
+    this->IntervalBuffer->Deactivate();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkTetTransferFunction::ReleaseGraphicsResources(vtkWindow* window)
+{
+  if (this->IntervalBuffer)
+  {
+    this->IntervalBuffer->ReleaseGraphicsResources(window);
+  }
+  this->IntervalBufferTime = 0;
 }
 
 //------------------------------------------------------------------------------

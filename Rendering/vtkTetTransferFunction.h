@@ -4,7 +4,8 @@
  *          table of (scalar, colour, attenuation) nodes.
  *
  * Both TetVolume mappers integrate a ray segment exactly over each piece of
- * this table (see vtkTetPreIntegrationTable).  The nodes are the union of the
+ * this table (see vtkTetPreIntegrationTable); the table's intervals reach
+ * the GPU through Upload() and Activate().  The nodes are the union of the
  * colour function's and the opacity function's nodes, so every interior
  * opacity node counts (VTK 9.1's vtkUnstructuredGridPartialPreIntegration
  * drops those that are not also colour nodes).  Functions that are not
@@ -27,11 +28,16 @@
 
 #include "vtkObject.h"
 #include "vtkRenderingTetVolumeModule.h" // For export macro
+#include "vtkSmartPointer.h"             // For ivars
 
 #include <string> // For std::string
 #include <vector> // For std::vector
 
+class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
+class vtkTetBufferTexture;
 class vtkVolumeProperty;
+class vtkWindow;
 
 class VTKRENDERINGTETVOLUME_EXPORT vtkTetTransferFunction : public vtkObject
 {
@@ -93,6 +99,19 @@ public:
   /** The largest attenuation of any node (per world length). */
   double GetMaximumAttenuation() const { return this->MaximumAttenuation; }
 
+  /**
+   * Upload the intervals (GetPackedIntervals) when they changed since the
+   * last upload or the context did.  Returns false with an error if the GL
+   * cannot hold them.
+   */
+  bool Upload(vtkOpenGLRenderWindow* context);
+
+  /** Bind the intervals and set their uniforms of the shaders' integral. */
+  void Activate(vtkShaderProgram* program);
+  void Deactivate();
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+
   /** Node access for tests and the CPU emulation. */
   const std::vector<double>& GetNodeScalars() const { return this->Scalar; }
   const std::vector<double>& GetNodeColors() const { return this->Color; }
@@ -117,6 +136,10 @@ protected:
   bool ZeroOpacityOutside = false;
   bool ZeroColorOutside = false;
   double MaximumAttenuation = 0.0;
+
+  vtkSmartPointer<vtkTetBufferTexture> IntervalBuffer;
+  vtkMTimeType IntervalBufferTime = 0;
+  int UploadedIntervals = 0;
 
 private:
   vtkTetTransferFunction(const vtkTetTransferFunction&) = delete;

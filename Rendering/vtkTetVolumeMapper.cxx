@@ -301,7 +301,7 @@ void vtkTetVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   this->LastBytesUploaded = this->Buffers->GetLastUploadBytes();
-  if (!this->Table->Update(context, this->TransferFunction))
+  if (!this->Table->Update(context) || !this->TransferFunction->Upload(context))
   {
     return;
   }
@@ -316,6 +316,7 @@ void vtkTetVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Buffers->ReleaseGraphicsResources(window);
   this->Table->ReleaseGraphicsResources(window);
+  this->TransferFunction->ReleaseGraphicsResources(window);
 }
 
 //------------------------------------------------------------------------------

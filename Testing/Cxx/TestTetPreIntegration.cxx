@@ -10,6 +10,7 @@
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkTetPreIntegrationTable.h"
+#include "vtkTetSegmentIntegral.h"
 #include "vtkTetTransferFunction.h"
 #include "vtkTetVolumeReference.h"
 #include "vtkVolumeProperty.h"
@@ -65,7 +66,7 @@ int CheckProperty(vtkVolumeProperty* property, int convention, double smin, doub
     const double length = typicalLength * std::pow(10.0, rng->GetNextRangeValue(-3, 1.3));
     double exact[4], table[4];
     vtkTetVolumeReference::IntegrateSegment(property, convention, sf, sb, length, exact);
-    vtkTetPreIntegrationTable::IntegrateSegment(tf, sf, sb, length, table);
+    vtkTetSegmentIntegral::Integrate(tf, sf, sb, length, table);
     for (int c = 0; c < 3; ++c)
     {
       worstColor = std::max(worstColor, std::abs(exact[c] - table[c]));
@@ -121,7 +122,7 @@ int TestTetPreIntegration(int argc, char* argv[])
     vtkNew<vtkTetTransferFunction> tf;
     tf->Update(property, vtkTetTransferFunction::UNSTRUCTURED_GRID);
     double rgba[4];
-    vtkTetPreIntegrationTable::IntegrateSegment(tf, 0.1, 0.9, 3.0, rgba);
+    vtkTetSegmentIntegral::Integrate(tf, 0.1, 0.9, 3.0, rgba);
     const double a = 1.0 - std::exp(-0.25 * 3.0);
     if (std::abs(rgba[3] - a) > 1e-6 || std::abs(rgba[2] - 0.8 * a) > 1e-5)
     {
@@ -129,7 +130,7 @@ int TestTetPreIntegration(int argc, char* argv[])
       ++failures;
     }
     tf->Update(property, vtkTetTransferFunction::GPU_RAY_CAST);
-    vtkTetPreIntegrationTable::IntegrateSegment(tf, 0.1, 0.9, 3.0, rgba);
+    vtkTetSegmentIntegral::Integrate(tf, 0.1, 0.9, 3.0, rgba);
     const double b = 1.0 - std::pow(1.0 - 0.5, 3.0 / 2.0);
     if (std::abs(rgba[3] - b) > 1e-6)
     {
