@@ -128,151 +128,18 @@ bool vtkTetMeshBuffers::UploadGeometry(vtkOpenGLRenderWindow* context, vtkTetMes
   {
     return false;
   }
-  auto fail = [this](const char* what, vtkTetBufferTexture* buffer) {
-    this->LastError = std::string("the mesh's ") + what + " " + buffer->GetLastError();
-    return false;
-  };
-
-  const auto& tets = mesh->GetTets();
-  const size_t numTets = tets.size();
   const bool rgb32 = vtkTetBufferTexture::SupportsRGB32I(context);
-  if (layout & WALK)
+  if ((layout & WALK) && !this->UploadTopology(context, mesh, rgb32))
   {
-    const auto& nbrs = mesh->GetNeighbors();
-    // Across a boundary face: -1, or -2 where the face is on the convex hull
-    // (a ray that leaves there is done; see the walk shader).
-    std::vector<unsigned char> hullSides(numTets, 0); // bit f: face f on the hull
-    const auto& faces = mesh->GetBoundaryFaces();
-    const auto& hull = mesh->GetHullFaces();
-    for (size_t i = 0; i < faces.size() && i < hull.size(); ++i)
-    {
-      hullSides[faces[i] / 4] |= static_cast<unsigned char>(hull[i] << (faces[i] % 4));
-    }
-    // Each neighbour id takes NeighborBits bits (its top two values stand
-    // for -1 and -2) and the XOR of the vertex ids XorBits, packed into one
-    // texel of 3 or 4 words: the whole topology of a tet is one fetch per
-    // step.  Meshes too large for 4 words get the XOR and the neighbours
-    // in separate buffers (20 bytes per tet, two fetches).
-    const vtkIdType numPoints = mesh->GetNumberOfPoints();
-    this->NeighborBits = BitsFor(static_cast<vtkIdType>(numTets) + 2);
-    this->XorBits = BitsFor(numPoints);
-    const int bits = 4 * this->NeighborBits + this->XorBits;
-    const bool packable = this->NeighborBits <= 30 && this->XorBits <= 31;
-    this->TopologyWords = 0;
-    if (packable && bits <= 96 && CompactLayouts >= 2 && rgb32)
-    {
-      this->TopologyWords = 3;
-    }
-    else if (packable && bits <= 128 && CompactLayouts >= 1)
-    {
-      this->TopologyWords = 4;
-    }
-    const int words = this->TopologyWords;
-    const int nb = this->NeighborBits;
-    std::vector<uint32_t> packed(static_cast<size_t>(words) * numTets, 0u);
-    std::vector<int> xors(words ? 0 : numTets);
-    std::vector<std::array<int, 4>> wide(words ? 0 : numTets);
-    for (size_t t = 0; t < numTets; ++t)
-    {
-      const auto& v = tets[t];
-      const int x = v[0] ^ v[1] ^ v[2] ^ v[3];
-      // Slot k holds the neighbour opposite the k-th smallest vertex id,
-      // which the shader finds by ranking the four ids it knows.
-      std::array<int, 4> order = { 0, 1, 2, 3 };
-      std::sort(order.begin(), order.end(), [&v](int i, int j) { return v[i] < v[j]; });
-      uint32_t* w = words ? packed.data() + static_cast<size_t>(words) * t : nullptr;
-      for (int k = 0; k < 4; ++k)
-      {
-        const int n = nbrs[t][order[k]] >= 0 ? nbrs[t][order[k]]
-                                              : ((hullSides[t] >> order[k]) & 1 ? -2 : -1);
-        if (w)
-        {
-          const uint32_t code = n >= 0 ? static_cast<uint32_t>(n) : (1u << nb) + n;
-          PutBits(w, k * nb, nb, code);
-        }
-        else
-        {
-          wide[t][k] = n;
-        }
-      }
-      if (w)
-      {
-        PutBits(w, 4 * nb, this->XorBits, static_cast<uint32_t>(x));
-      }
-      else
-      {
-        xors[t] = x;
-      }
-    }
-    if (words)
-    {
-      this->TetXor->ReleaseGraphicsResources(context);
-    }
-    else if (!this->TetXor->Upload(context, xors.data(), numTets, vtkTetBufferTexture::R32I))
-    {
-      return fail("tets", this->TetXor);
-    }
-    const bool uploaded = words
-      ? this->Neighbors->Upload(context, packed.data(), numTets,
-          words == 3 ? vtkTetBufferTexture::RGB32I : vtkTetBufferTexture::RGBA32I)
-      : this->Neighbors->Upload(context, wide.data(), numTets, vtkTetBufferTexture::RGBA32I);
-    if (!uploaded)
-    {
-      return fail("tet neighbours", this->Neighbors);
-    }
+    return false;
   }
-  if (layout & VERTICES)
+  if ((layout & VERTICES) && !this->UploadVertexIds(context, mesh, rgb32))
   {
-    // Four ids of VertexBits bits in three words where they fit.
-    const int vb = BitsFor(mesh->GetNumberOfPoints());
-    this->VertexBits = (4 * vb <= 96 && CompactLayouts >= 2 && rgb32) ? vb : 0;
-    bool uploaded;
-    if (this->VertexBits)
-    {
-      std::vector<uint32_t> packed(3 * numTets, 0u);
-      for (size_t t = 0; t < numTets; ++t)
-      {
-        for (int k = 0; k < 4; ++k)
-        {
-          PutBits(packed.data() + 3 * t, k * vb, vb, static_cast<uint32_t>(tets[t][k]));
-        }
-      }
-      uploaded =
-        this->Vertices->Upload(context, packed.data(), numTets, vtkTetBufferTexture::RGB32I);
-    }
-    else
-    {
-      uploaded =
-        this->Vertices->Upload(context, tets.data(), numTets, vtkTetBufferTexture::RGBA32I);
-    }
-    if (!uploaded)
-    {
-      return fail("tets", this->Vertices);
-    }
+    return false;
   }
-  if (layout & BOUNDARY)
+  if ((layout & BOUNDARY) && !this->UploadBoundaryFaces(context, mesh))
   {
-    const auto& faces = mesh->GetBoundaryFaces();
-    std::vector<std::array<int, 4>> boundary(faces.size());
-    for (size_t i = 0; i < faces.size(); ++i)
-    {
-      const int t = faces[i] / 4;
-      const std::array<int, 3> f = mesh->GetFaceVertices(t, faces[i] % 4);
-      boundary[i] = { t, f[0], f[1], f[2] };
-    }
-    // The entry pass draws three vertices per face and its ids travel as
-    // floats through the rasterizer: keep them exact.
-    if (3 * faces.size() >= (1u << 24))
-    {
-      this->LastError = "the mesh has more than 5.5 million boundary faces";
-      return false;
-    }
-    if (!this->Boundary->Upload(
-          context, boundary.data(), boundary.size(), vtkTetBufferTexture::RGBA32I))
-    {
-      return fail("boundary faces", this->Boundary);
-    }
-    this->NumberOfBoundaryFaces = static_cast<vtkIdType>(faces.size());
+    return false;
   }
   for (vtkTetBufferTexture* t : { this->TetXor.Get(), this->Neighbors.Get(), this->Vertices.Get(),
          this->Boundary.Get() })
@@ -280,6 +147,166 @@ bool vtkTetMeshBuffers::UploadGeometry(vtkOpenGLRenderWindow* context, vtkTetMes
     this->LastUploadBytes += t->GetBytes();
   }
   ++this->GeometryUploads;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkTetMeshBuffers::Fail(const char* what, vtkTetBufferTexture* buffer)
+{
+  this->LastError = std::string("the mesh's ") + what + " " + buffer->GetLastError();
+  return false;
+}
+
+//------------------------------------------------------------------------------
+bool vtkTetMeshBuffers::UploadTopology(
+  vtkOpenGLRenderWindow* context, vtkTetMesh* mesh, bool rgb32)
+{
+  const auto& tets = mesh->GetTets();
+  const size_t numTets = tets.size();
+  const auto& nbrs = mesh->GetNeighbors();
+  // Across a boundary face: -1, or -2 where the face is on the convex hull
+  // (a ray that leaves there is done; see the walk shader).
+  std::vector<unsigned char> hullSides(numTets, 0); // bit f: face f on the hull
+  const auto& faces = mesh->GetBoundaryFaces();
+  const auto& hull = mesh->GetHullFaces();
+  for (size_t i = 0; i < faces.size() && i < hull.size(); ++i)
+  {
+    hullSides[faces[i] / 4] |= static_cast<unsigned char>(hull[i] << (faces[i] % 4));
+  }
+  // Each neighbour id takes NeighborBits bits (its top two values stand
+  // for -1 and -2) and the XOR of the vertex ids XorBits, packed into one
+  // texel of 3 or 4 words: the whole topology of a tet is one fetch per
+  // step.  Meshes too large for 4 words get the XOR and the neighbours
+  // in separate buffers (20 bytes per tet, two fetches).
+  const vtkIdType numPoints = mesh->GetNumberOfPoints();
+  this->NeighborBits = BitsFor(static_cast<vtkIdType>(numTets) + 2);
+  this->XorBits = BitsFor(numPoints);
+  const int bits = 4 * this->NeighborBits + this->XorBits;
+  const bool packable = this->NeighborBits <= 30 && this->XorBits <= 31;
+  this->TopologyWords = 0;
+  if (packable && bits <= 96 && CompactLayouts >= 2 && rgb32)
+  {
+    this->TopologyWords = 3;
+  }
+  else if (packable && bits <= 128 && CompactLayouts >= 1)
+  {
+    this->TopologyWords = 4;
+  }
+  const int words = this->TopologyWords;
+  const int nb = this->NeighborBits;
+  std::vector<uint32_t> packed(static_cast<size_t>(words) * numTets, 0u);
+  std::vector<int> xors(words ? 0 : numTets);
+  std::vector<std::array<int, 4>> wide(words ? 0 : numTets);
+  for (size_t t = 0; t < numTets; ++t)
+  {
+    const auto& v = tets[t];
+    const int x = v[0] ^ v[1] ^ v[2] ^ v[3];
+    // Slot k holds the neighbour opposite the k-th smallest vertex id,
+    // which the shader finds by ranking the four ids it knows.
+    std::array<int, 4> order = { 0, 1, 2, 3 };
+    std::sort(order.begin(), order.end(), [&v](int i, int j) { return v[i] < v[j]; });
+    uint32_t* w = words ? packed.data() + static_cast<size_t>(words) * t : nullptr;
+    for (int k = 0; k < 4; ++k)
+    {
+      const int n = nbrs[t][order[k]] >= 0 ? nbrs[t][order[k]]
+                                            : ((hullSides[t] >> order[k]) & 1 ? -2 : -1);
+      if (w)
+      {
+        const uint32_t code = n >= 0 ? static_cast<uint32_t>(n) : (1u << nb) + n;
+        PutBits(w, k * nb, nb, code);
+      }
+      else
+      {
+        wide[t][k] = n;
+      }
+    }
+    if (w)
+    {
+      PutBits(w, 4 * nb, this->XorBits, static_cast<uint32_t>(x));
+    }
+    else
+    {
+      xors[t] = x;
+    }
+  }
+  if (words)
+  {
+    this->TetXor->ReleaseGraphicsResources(context);
+  }
+  else if (!this->TetXor->Upload(context, xors.data(), numTets, vtkTetBufferTexture::R32I))
+  {
+    return this->Fail("tets", this->TetXor);
+  }
+  const bool uploaded = words
+    ? this->Neighbors->Upload(context, packed.data(), numTets,
+        words == 3 ? vtkTetBufferTexture::RGB32I : vtkTetBufferTexture::RGBA32I)
+    : this->Neighbors->Upload(context, wide.data(), numTets, vtkTetBufferTexture::RGBA32I);
+  if (!uploaded)
+  {
+    return this->Fail("tet neighbours", this->Neighbors);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkTetMeshBuffers::UploadVertexIds(
+  vtkOpenGLRenderWindow* context, vtkTetMesh* mesh, bool rgb32)
+{
+  const auto& tets = mesh->GetTets();
+  const size_t numTets = tets.size();
+  // Four ids of VertexBits bits in three words where they fit.
+  const int vb = BitsFor(mesh->GetNumberOfPoints());
+  this->VertexBits = (4 * vb <= 96 && CompactLayouts >= 2 && rgb32) ? vb : 0;
+  bool uploaded;
+  if (this->VertexBits)
+  {
+    std::vector<uint32_t> packed(3 * numTets, 0u);
+    for (size_t t = 0; t < numTets; ++t)
+    {
+      for (int k = 0; k < 4; ++k)
+      {
+        PutBits(packed.data() + 3 * t, k * vb, vb, static_cast<uint32_t>(tets[t][k]));
+      }
+    }
+    uploaded =
+      this->Vertices->Upload(context, packed.data(), numTets, vtkTetBufferTexture::RGB32I);
+  }
+  else
+  {
+    uploaded =
+      this->Vertices->Upload(context, tets.data(), numTets, vtkTetBufferTexture::RGBA32I);
+  }
+  if (!uploaded)
+  {
+    return this->Fail("tets", this->Vertices);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkTetMeshBuffers::UploadBoundaryFaces(vtkOpenGLRenderWindow* context, vtkTetMesh* mesh)
+{
+  const auto& faces = mesh->GetBoundaryFaces();
+  std::vector<std::array<int, 4>> boundary(faces.size());
+  for (size_t i = 0; i < faces.size(); ++i)
+  {
+    const int t = faces[i] / 4;
+    const std::array<int, 3> f = mesh->GetFaceVertices(t, faces[i] % 4);
+    boundary[i] = { t, f[0], f[1], f[2] };
+  }
+  // The entry pass draws three vertices per face and its ids travel as
+  // floats through the rasterizer: keep them exact.
+  if (3 * faces.size() >= (1u << 24))
+  {
+    this->LastError = "the mesh has more than 5.5 million boundary faces";
+    return false;
+  }
+  if (!this->Boundary->Upload(
+        context, boundary.data(), boundary.size(), vtkTetBufferTexture::RGBA32I))
+  {
+    return this->Fail("boundary faces", this->Boundary);
+  }
+  this->NumberOfBoundaryFaces = static_cast<vtkIdType>(faces.size());
   return true;
 }
 

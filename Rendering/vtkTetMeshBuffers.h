@@ -132,6 +132,12 @@ protected:
     const std::vector<float>* pointScalars);
   bool UploadPoints(
     vtkOpenGLRenderWindow* context, vtkTetMesh* mesh, const std::vector<float>* pointScalars);
+  // The layouts' buffers: WALK (tetNeighbors, tetXor), VERTICES
+  // (tetVertices), BOUNDARY (tetBoundary); rgb32: 3-word texels exist.
+  bool UploadTopology(vtkOpenGLRenderWindow* context, vtkTetMesh* mesh, bool rgb32);
+  bool UploadVertexIds(vtkOpenGLRenderWindow* context, vtkTetMesh* mesh, bool rgb32);
+  bool UploadBoundaryFaces(vtkOpenGLRenderWindow* context, vtkTetMesh* mesh);
+  bool Fail(const char* what, vtkTetBufferTexture* buffer); // LastError, false
   bool UploadScalars(vtkOpenGLRenderWindow* context, vtkTetMesh* mesh,
     const std::vector<float>& values, bool cellScalars, bool geometryUploaded);
 
