@@ -826,6 +826,246 @@ bool HasNonTetVolumeCells(vtkUnstructuredGrid* grid)
   }
   return false;
 }
+
+//------------------------------------------------------------------------------
+// Render's stages.
+
+// The screen box of each tet's part between the near and far planes, and
+// the tets of each pixel as lists: pixel p's are candidates[offsets[p]] to
+// candidates[offsets[p + 1] - 1].
+std::vector<std::uint32_t> BinTetsByPixel(const std::vector<std::array<vtkIdType, 4>>& tets,
+  const std::vector<glm::dvec4>& clip, int width, int height, std::vector<std::int64_t>& offsets)
+{
+  // Screen box of each tet's part between the near and far planes (clip
+  // z + w >= 0 and w - z >= 0, where w > 0): its vertices there and its edges'
+  // crossings of the planes bound it, so points behind the eye never project.
+  std::vector<PixelBox> boxes;
+  boxes.reserve(tets.size());
+  offsets.assign(static_cast<std::size_t>(width) * height + 1, 0);
+  for (std::size_t t = 0; t < tets.size(); ++t)
+  {
+    glm::dvec4 h[4];
+    double fn[4], ff[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      h[k] = clip[tets[t][k]];
+      fn[k] = h[k].z + h[k].w;
+      ff[k] = h[k].w - h[k].z;
+    }
+    glm::dvec4 candidates[16];
+    int nc = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      if (fn[k] >= 0.0 && ff[k] >= 0.0)
+      {
+        candidates[nc++] = h[k];
+      }
+    }
+    for (int a = 0; a < 4; ++a)
+    {
+      for (int b = a + 1; b < 4; ++b)
+      {
+        for (const double* f : { fn, ff })
+        {
+          if ((f[a] < 0.0 && f[b] > 0.0) || (f[a] > 0.0 && f[b] < 0.0))
+          {
+            candidates[nc++] = h[a] + (h[b] - h[a]) * (f[a] / (f[a] - f[b]));
+          }
+        }
+      }
+    }
+    if (nc == 0)
+    {
+      continue; // entirely in front of the near or behind the far plane
+    }
+    double xmin = std::numeric_limits<double>::infinity();
+    double xmax = -xmin;
+    double ymin = xmin;
+    double ymax = -xmin;
+    bool whole = false;
+    for (int k = 0; k < nc; ++k)
+    {
+      if (!(candidates[k].w > 0.0))
+      {
+        whole = true; // not a usual projection: fall back to every pixel
+        break;
+      }
+      const double x = candidates[k].x / candidates[k].w;
+      const double y = candidates[k].y / candidates[k].w;
+      xmin = std::min(xmin, x);
+      xmax = std::max(xmax, x);
+      ymin = std::min(ymin, y);
+      ymax = std::max(ymax, y);
+    }
+    PixelBox box{ static_cast<std::uint32_t>(t), 0, width - 1, 0, height - 1 };
+    if (!whole)
+    {
+      // Pixel i's centre is at x = 2 (i + 0.5) / W - 1.
+      auto first = [](double ndc, int n) {
+        const double p = std::max(-1.0, (ndc + 1.0) * 0.5 * n - 0.5 - 1e-7);
+        return static_cast<int>(std::ceil(std::min(p, static_cast<double>(n))));
+      };
+      auto last = [](double ndc, int n) {
+        const double p = std::min(static_cast<double>(n), (ndc + 1.0) * 0.5 * n - 0.5 + 1e-7);
+        return static_cast<int>(std::floor(std::max(p, -1.0)));
+      };
+      box.I0 = std::max(first(xmin, width), 0);
+      box.I1 = std::min(last(xmax, width), width - 1);
+      box.J0 = std::max(first(ymin, height), 0);
+      box.J1 = std::min(last(ymax, height), height - 1);
+      if (box.I0 > box.I1 || box.J0 > box.J1)
+      {
+        continue;
+      }
+    }
+    boxes.push_back(box);
+    for (int j = box.J0; j <= box.J1; ++j)
+    {
+      for (int i = box.I0; i <= box.I1; ++i)
+      {
+        ++offsets[static_cast<std::size_t>(j) * width + i + 1];
+      }
+    }
+  }
+  for (std::size_t k = 1; k < offsets.size(); ++k)
+  {
+    offsets[k] += offsets[k - 1];
+  }
+  std::vector<std::uint32_t> candidates(static_cast<std::size_t>(offsets.back()));
+  {
+    std::vector<std::int64_t> fill(offsets.begin(), offsets.end() - 1);
+    for (const PixelBox& box : boxes)
+    {
+      for (int j = box.J0; j <= box.J1; ++j)
+      {
+        for (int i = box.I0; i <= box.I1; ++i)
+        {
+          candidates[fill[static_cast<std::size_t>(j) * width + i]++] = box.Tet;
+        }
+      }
+    }
+  }
+  return candidates;
+}
+
+// The part of the ray origin + t direction, t in [0, 1], inside the tet with
+// vertices p: false if none; else [tIn, tOut], and per face f the ray's
+// (unnormalized) barycentric val[f] + t slope[f] over den[f].
+bool ClipRayToTet(const glm::dvec3 p[4], const glm::dvec3& origin, const glm::dvec3& direction,
+  double& tIn, double& tOut, double val[4], double slope[4], double den[4])
+{
+  tIn = 0.0;
+  tOut = 1.0;
+  bool inside = true;
+  for (int f = 0; f < 4 && inside; ++f)
+  {
+    // The face's plane from its vertices in lexicographic order, so
+    // both tets sharing it compute it bit for bit alike and split the
+    // ray at the same parameter.
+    int v[3], n = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      if (k != f)
+      {
+        v[n++] = k;
+      }
+    }
+    if (LexLess(p[v[1]], p[v[0]]))
+    {
+      std::swap(v[0], v[1]);
+    }
+    if (LexLess(p[v[2]], p[v[1]]))
+    {
+      std::swap(v[1], v[2]);
+    }
+    if (LexLess(p[v[1]], p[v[0]]))
+    {
+      std::swap(v[0], v[1]);
+    }
+    const glm::dvec3 normal = glm::cross(p[v[1]] - p[v[0]], p[v[2]] - p[v[0]]);
+    double d = glm::dot(normal, p[f] - p[v[0]]);
+    double a = glm::dot(normal, origin - p[v[0]]);
+    double b = glm::dot(normal, direction);
+    const bool flipped = d < 0.0;
+    if (flipped)
+    {
+      d = -d;
+      a = -a;
+      b = -b;
+    }
+    // Inside where a + t b >= 0.
+    if (b > 0.0)
+    {
+      tIn = std::max(tIn, -a / b);
+    }
+    else if (b < 0.0)
+    {
+      tOut = std::min(tOut, -a / b);
+    }
+    else if (a < 0.0 || (a == 0.0 && !PerturbedInside(flipped ? -normal : normal)))
+    {
+      inside = false;
+    }
+    val[f] = a;
+    slope[f] = b;
+    den[f] = d;
+  }
+  return inside && tIn < tOut;
+}
+
+// A pixel's colour from its ray's segments (sorted here): the largest
+// scalar's colour for maximum intensity, else composited front to back.
+void CompositeSegments(std::vector<Segment>& segments, bool mip, const TransferModel& model,
+  double rayLength, double rgba[4])
+{
+  for (int k = 0; k < 4; ++k)
+  {
+    rgba[k] = 0.0;
+  }
+  if (mip)
+  {
+    double smax = -std::numeric_limits<double>::infinity();
+    bool found = false;
+    for (const Segment& s : segments)
+    {
+      for (double value : { s.SIn, s.SOut })
+      {
+        if (std::isfinite(value) && (!found || value > smax))
+        {
+          smax = value;
+          found = true;
+        }
+      }
+    }
+    if (found)
+    {
+      const double a = model.VtkOpacity(smax);
+      const glm::dvec3 c = model.VtkColor(smax) * a;
+      rgba[0] = c.x;
+      rgba[1] = c.y;
+      rgba[2] = c.z;
+      rgba[3] = a;
+    }
+  }
+  else
+  {
+    std::sort(segments.begin(), segments.end());
+    for (const Segment& s : segments)
+    {
+      if (rgba[3] >= 1.0)
+      {
+        break;
+      }
+      double seg[4];
+      model.Integrate(s.SIn, s.SOut, (s.TOut - s.TIn) * rayLength, seg);
+      const double remaining = 1.0 - rgba[3];
+      rgba[0] += remaining * seg[0];
+      rgba[1] += remaining * seg[1];
+      rgba[2] += remaining * seg[2];
+      rgba[3] += remaining * seg[3];
+    }
+  }
+}
 } // anonymous namespace
 
 //------------------------------------------------------------------------------
@@ -1133,117 +1373,9 @@ int vtkTetVolumeReference::Render()
   TransferModel model;
   model.Build(this->Property, this->OpacityConvention);
 
-  // Screen box of each tet's part between the near and far planes (clip
-  // z + w >= 0 and w - z >= 0, where w > 0): its vertices there and its edges'
-  // crossings of the planes bound it, so points behind the eye never project.
-  std::vector<PixelBox> boxes;
-  boxes.reserve(tets.size());
-  std::vector<std::int64_t> offsets(static_cast<std::size_t>(width) * height + 1, 0);
-  for (std::size_t t = 0; t < tets.size(); ++t)
-  {
-    glm::dvec4 h[4];
-    double fn[4], ff[4];
-    for (int k = 0; k < 4; ++k)
-    {
-      h[k] = clip[tets[t][k]];
-      fn[k] = h[k].z + h[k].w;
-      ff[k] = h[k].w - h[k].z;
-    }
-    glm::dvec4 candidates[16];
-    int nc = 0;
-    for (int k = 0; k < 4; ++k)
-    {
-      if (fn[k] >= 0.0 && ff[k] >= 0.0)
-      {
-        candidates[nc++] = h[k];
-      }
-    }
-    for (int a = 0; a < 4; ++a)
-    {
-      for (int b = a + 1; b < 4; ++b)
-      {
-        for (const double* f : { fn, ff })
-        {
-          if ((f[a] < 0.0 && f[b] > 0.0) || (f[a] > 0.0 && f[b] < 0.0))
-          {
-            candidates[nc++] = h[a] + (h[b] - h[a]) * (f[a] / (f[a] - f[b]));
-          }
-        }
-      }
-    }
-    if (nc == 0)
-    {
-      continue; // entirely in front of the near or behind the far plane
-    }
-    double xmin = std::numeric_limits<double>::infinity();
-    double xmax = -xmin;
-    double ymin = xmin;
-    double ymax = -xmin;
-    bool whole = false;
-    for (int k = 0; k < nc; ++k)
-    {
-      if (!(candidates[k].w > 0.0))
-      {
-        whole = true; // not a usual projection: fall back to every pixel
-        break;
-      }
-      const double x = candidates[k].x / candidates[k].w;
-      const double y = candidates[k].y / candidates[k].w;
-      xmin = std::min(xmin, x);
-      xmax = std::max(xmax, x);
-      ymin = std::min(ymin, y);
-      ymax = std::max(ymax, y);
-    }
-    PixelBox box{ static_cast<std::uint32_t>(t), 0, width - 1, 0, height - 1 };
-    if (!whole)
-    {
-      // Pixel i's centre is at x = 2 (i + 0.5) / W - 1.
-      auto first = [](double ndc, int n) {
-        const double p = std::max(-1.0, (ndc + 1.0) * 0.5 * n - 0.5 - 1e-7);
-        return static_cast<int>(std::ceil(std::min(p, static_cast<double>(n))));
-      };
-      auto last = [](double ndc, int n) {
-        const double p = std::min(static_cast<double>(n), (ndc + 1.0) * 0.5 * n - 0.5 + 1e-7);
-        return static_cast<int>(std::floor(std::max(p, -1.0)));
-      };
-      box.I0 = std::max(first(xmin, width), 0);
-      box.I1 = std::min(last(xmax, width), width - 1);
-      box.J0 = std::max(first(ymin, height), 0);
-      box.J1 = std::min(last(ymax, height), height - 1);
-      if (box.I0 > box.I1 || box.J0 > box.J1)
-      {
-        continue;
-      }
-    }
-    boxes.push_back(box);
-    for (int j = box.J0; j <= box.J1; ++j)
-    {
-      for (int i = box.I0; i <= box.I1; ++i)
-      {
-        ++offsets[static_cast<std::size_t>(j) * width + i + 1];
-      }
-    }
-  }
-  for (std::size_t k = 1; k < offsets.size(); ++k)
-  {
-    offsets[k] += offsets[k - 1];
-  }
-  std::vector<std::uint32_t> candidates(static_cast<std::size_t>(offsets.back()));
-  {
-    std::vector<std::int64_t> fill(offsets.begin(), offsets.end() - 1);
-    for (const PixelBox& box : boxes)
-    {
-      for (int j = box.J0; j <= box.J1; ++j)
-      {
-        for (int i = box.I0; i <= box.I1; ++i)
-        {
-          candidates[fill[static_cast<std::size_t>(j) * width + i]++] = box.Tet;
-        }
-      }
-    }
-  }
-  boxes.clear();
-  boxes.shrink_to_fit();
+  // Each pixel's candidate tets: those whose screen box holds its centre.
+  std::vector<std::int64_t> offsets;
+  const std::vector<std::uint32_t> candidates = BinTetsByPixel(tets, clip, width, height, offsets);
 
   this->Output->SetDimensions(width, height, 1);
   this->Output->SetOrigin(0.0, 0.0, 0.0);
@@ -1275,64 +1407,8 @@ int vtkTetVolumeReference::Render()
         const std::uint32_t t = candidates[c];
         const std::array<vtkIdType, 4>& ids = tets[t];
         const glm::dvec3 p[4] = { world[ids[0]], world[ids[1]], world[ids[2]], world[ids[3]] };
-        double tIn = 0.0;
-        double tOut = 1.0;
-        double val[4], slope[4], den[4];
-        bool inside = true;
-        for (int f = 0; f < 4 && inside; ++f)
-        {
-          // The face's plane from its vertices in lexicographic order, so
-          // both tets sharing it compute it bit for bit alike and split the
-          // ray at the same parameter.
-          int v[3], n = 0;
-          for (int k = 0; k < 4; ++k)
-          {
-            if (k != f)
-            {
-              v[n++] = k;
-            }
-          }
-          if (LexLess(p[v[1]], p[v[0]]))
-          {
-            std::swap(v[0], v[1]);
-          }
-          if (LexLess(p[v[2]], p[v[1]]))
-          {
-            std::swap(v[1], v[2]);
-          }
-          if (LexLess(p[v[1]], p[v[0]]))
-          {
-            std::swap(v[0], v[1]);
-          }
-          const glm::dvec3 normal = glm::cross(p[v[1]] - p[v[0]], p[v[2]] - p[v[0]]);
-          double d = glm::dot(normal, p[f] - p[v[0]]);
-          double a = glm::dot(normal, origin - p[v[0]]);
-          double b = glm::dot(normal, direction);
-          const bool flipped = d < 0.0;
-          if (flipped)
-          {
-            d = -d;
-            a = -a;
-            b = -b;
-          }
-          // Inside where a + t b >= 0.
-          if (b > 0.0)
-          {
-            tIn = std::max(tIn, -a / b);
-          }
-          else if (b < 0.0)
-          {
-            tOut = std::min(tOut, -a / b);
-          }
-          else if (a < 0.0 || (a == 0.0 && !PerturbedInside(flipped ? -normal : normal)))
-          {
-            inside = false;
-          }
-          val[f] = a;
-          slope[f] = b;
-          den[f] = d;
-        }
-        if (!inside || !(tIn < tOut))
+        double tIn, tOut, val[4], slope[4], den[4];
+        if (!ClipRayToTet(p, origin, direction, tIn, tOut, val, slope, den))
         {
           continue;
         }
@@ -1354,50 +1430,8 @@ int vtkTetVolumeReference::Render()
       }
       segmentCount += static_cast<vtkIdType>(segments.size());
 
-      double rgba[4] = { 0.0, 0.0, 0.0, 0.0 };
-      if (mip)
-      {
-        double smax = -std::numeric_limits<double>::infinity();
-        bool found = false;
-        for (const Segment& s : segments)
-        {
-          for (double value : { s.SIn, s.SOut })
-          {
-            if (std::isfinite(value) && (!found || value > smax))
-            {
-              smax = value;
-              found = true;
-            }
-          }
-        }
-        if (found)
-        {
-          const double a = model.VtkOpacity(smax);
-          const glm::dvec3 c = model.VtkColor(smax) * a;
-          rgba[0] = c.x;
-          rgba[1] = c.y;
-          rgba[2] = c.z;
-          rgba[3] = a;
-        }
-      }
-      else
-      {
-        std::sort(segments.begin(), segments.end());
-        for (const Segment& s : segments)
-        {
-          if (rgba[3] >= 1.0)
-          {
-            break;
-          }
-          double seg[4];
-          model.Integrate(s.SIn, s.SOut, (s.TOut - s.TIn) * rayLength, seg);
-          const double remaining = 1.0 - rgba[3];
-          rgba[0] += remaining * seg[0];
-          rgba[1] += remaining * seg[1];
-          rgba[2] += remaining * seg[2];
-          rgba[3] += remaining * seg[3];
-        }
-      }
+      double rgba[4];
+      CompositeSegments(segments, mip, model, rayLength, rgba);
       for (int k = 0; k < 4; ++k)
       {
         out[4 * pixel + k] = static_cast<float>(rgba[k]);
