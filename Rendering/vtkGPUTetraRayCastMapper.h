@@ -40,8 +40,9 @@
 #include "vtkRenderingTetVolumeModule.h" // For export macro
 #include "vtkTetVolumeMapper.h"
 
-#include <limits> // For StartCache
 #include <memory> // For std::unique_ptr
+
+class vtkCamera;
 
 class VTKRENDERINGTETVOLUME_EXPORT vtkGPUTetraRayCastMapper : public vtkTetVolumeMapper
 {
@@ -119,15 +120,6 @@ protected:
   int LastEntryPasses = 0;
   int EntryFaceLists = ENTRY_FACE_LISTS_AUTOMATIC;
   bool PeelLimitWarned = false;
-  vtkIdType EyeTetHint = -1;
-  // vtkTetMesh::NudgeOffBoundary for the last eye (data coordinates).
-  struct StartCache
-  {
-    glm::dvec3 Eye = glm::dvec3(std::numeric_limits<double>::quiet_NaN());
-    vtkMTimeType Mesh = 0;
-    vtkIdType Tet = -1;
-    glm::dvec3 Moved = glm::dvec3(0.0);
-  } Start;
 
 private:
   vtkGPUTetraRayCastMapper(const vtkGPUTetraRayCastMapper&) = delete;
@@ -135,6 +127,15 @@ private:
 
   class Internals;
   std::unique_ptr<Internals> Impl;
+
+  // RenderVolume's steps, in order (the frame's state is in the .cxx).
+  struct Frame;
+  void ComputeRayStarts(vtkCamera* camera, Frame& frame);
+  void ClearRays(Frame& frame);
+  void RunWalkPass(Frame& frame, bool fromEye);
+  bool RunEntryPass(Frame& frame, int listed); // false: no ray found an entry
+  void RunPeelLoop(Frame& frame);
+  void CountTetsVisited(Frame& frame);
 };
 
 #endif
