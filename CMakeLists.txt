@@ -9,6 +9,7 @@ endif ()
 
 option(TETVOLUME_BUILD_TESTING "Build the tests" ON)
 option(TETVOLUME_WRAP_PYTHON "Wrap the module for Python" ON)
+option(TETVOLUME_BUILD_BENCHMARKS "Build the C++ benchmark of make gpu-bundle (Benchmarks/)" ON)
 set(TETVOLUME_SANITIZE "" CACHE STRING "Sanitizers for the module and tests, e.g. address;undefined")
 
 find_package(VTK 9.1 REQUIRED COMPONENTS
@@ -83,4 +84,9 @@ if (TETVOLUME_BUILD_TESTING)
   include(CTest)
   enable_testing()
   add_subdirectory(Testing)
+endif ()
+
+# After the tests: the benchmark's bundle test needs enable_testing().
+if (TETVOLUME_BUILD_BENCHMARKS)
+  add_subdirectory(Benchmarks)
 endif ()

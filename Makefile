@@ -58,6 +58,13 @@ test-sanitize: setup
 	@cd $(SANITIZE_BUILD) && $(SANITIZE_ENV) ASAN_OPTIONS=detect_leaks=0:halt_on_error=1 \
 	  $(XVFB) ctest --output-on-failure -L gl $(SANITIZE_TESTS)
 
+# A folder and .tar.gz (at most 60 MiB) that runs the C++ benchmark on a GPU
+# machine with no VTK and no display: out/tetvolume-gpu-bundle, see
+# Benchmarks/bundle-README.md.
+.PHONY: gpu-bundle
+gpu-bundle: build
+	@bash scripts/gpu-bundle.sh $(BUILD) out
+
 fuzz: build
 	@bash Testing/Fuzz/run-fuzzer.sh $(CURDIR)/$(BUILD)/fuzz 200000
 
