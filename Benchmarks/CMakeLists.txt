@@ -4,7 +4,7 @@ add_executable(TetVolumeGPUBench TetVolumeGPUBench.cxx)
 target_link_libraries(TetVolumeGPUBench PRIVATE
   TetVolume::RenderingTetVolume
   VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::FiltersGeneral
-  VTK::IOParallel VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume
+  VTK::IOImage VTK::IOParallel VTK::RenderingCore VTK::RenderingOpenGL2 VTK::RenderingVolume
   VTK::RenderingVolumeOpenGL2 VTK::glew VTK::opengl)
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(TetVolumeGPUBench PRIVATE -Wall -Wextra)

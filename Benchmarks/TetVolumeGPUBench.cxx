@@ -2,9 +2,10 @@
 // vtkProjectedTetrahedraMapper on LOX post, for running on graphics hardware
 // (the `make gpu-bundle` archive carries it; see Benchmarks/bundle-README.md).
 //
-// Per mapper, size and camera: the first frame (mesh preparation and upload
-// included), warm-up frames, then timed frames over a small orbit (each
-// Render() followed by glFinish), reported as median and quartiles.  Writes
+// Per size and camera, for each mapper: the first frame (mesh preparation
+// and upload included) and warm-up frames; then timed frames over a small
+// orbit, every position drawn by each mapper in turn (each Render()
+// followed by glFinish), reported as median and quartiles.  Writes
 // bench.json and bench.txt into --out.
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -12,10 +13,12 @@
 #include "vtkDataSetTriangleFilter.h"
 #include "vtkGPUCellProjectionMapper.h"
 #include "vtkGPUTetraRayCastMapper.h"
+#include "vtkImageData.h"
 #include "vtkMultiBlockDataSet.h"
 #include "vtkMultiBlockPLOT3DReader.h"
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkPNGWriter.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkProjectedTetrahedraMapper.h"
@@ -28,6 +31,7 @@
 #include "vtkVersion.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
+#include "vtkWindowToImageFilter.h"
 #include "vtk_glew.h"
 
 #include <algorithm>
@@ -402,111 +406,189 @@ struct Row
   long long TetVisits = -1;  // reported by our mappers at the first camera
   long long GPUBytes = -1;   // our mesh buffers
   long long FreeKiBDrop = -1; // driver's free memory before minus after (NVX/ATI)
+  double LitFraction = NAN;   // pixels not black at the first camera
+  std::string Image;
   std::vector<double> FrameMs;
 };
 
-Row RunOne(vtkRenderWindow* win, vtkRenderer* ren, vtkDataSet* data, vtkVolumeProperty* prop,
-  const std::string& name, int size, const std::string& camKind, const Options& o, bool nvx,
+// One mapper of a scene: its volume, shown alone while it renders.
+struct Live
+{
+  vtkSmartPointer<vtkUnstructuredGridVolumeMapper> Mapper;
+  vtkTetVolumeMapper* Ours = nullptr;
+  vtkSmartPointer<vtkVolume> Volume;
+  Row R;
+  std::vector<double> MapperMs;
+};
+
+// The picture at the first camera: a PNG (at the first size only) and the
+// fraction of pixels that are not black, so a fast but empty frame shows.
+void Grab(vtkRenderWindow* win, Row& r, const std::string& out, bool png)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(win);
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  vtkImageData* img = grab->GetOutput();
+  const int* dims = img->GetDimensions();
+  const int comps = img->GetNumberOfScalarComponents();
+  const auto* px = static_cast<const unsigned char*>(img->GetScalarPointer());
+  const long long n = static_cast<long long>(dims[0]) * dims[1];
+  long long lit = 0;
+  for (long long i = 0; i < n; ++i)
+  {
+    const unsigned char* p = px + i * comps;
+    lit += (p[0] | p[1] | p[2]) != 0;
+  }
+  r.LitFraction = n > 0 ? static_cast<double>(lit) / n : NAN;
+  if (png)
+  {
+    r.Image = r.Mapper + "-" + std::to_string(r.Size) + "-" + r.Camera + ".png";
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetInputConnection(grab->GetOutputPort());
+    writer->SetFileName((out + "/" + r.Image).c_str());
+    writer->Write();
+  }
+}
+
+void Render(vtkRenderWindow* win, std::vector<Live>& live, size_t which)
+{
+  for (size_t k = 0; k < live.size(); ++k)
+  {
+    live[k].Volume->SetVisibility(k == which);
+  }
+  win->Render();
+  win->WaitForCompletion();
+}
+
+// All mappers of one size and camera.  The timed frames are interleaved
+// (each orbit position drawn by every mapper in turn), so the ratios
+// compare the mappers under the same load.
+std::vector<Row> RunScene(vtkRenderWindow* win, vtkRenderer* ren, vtkDataSet* data,
+  vtkVolumeProperty* prop, int size, const std::string& camKind, const Options& o, bool nvx,
   bool ati)
 {
-  Row row;
-  row.Mapper = name;
-  row.Size = size;
-  row.Camera = camKind;
   win->SetSize(size, size);
   win->Render();
   win->WaitForCompletion();
-  win->MakeCurrent();
-  const long long freeBefore = FreeGPUMemoryKiB(nvx, ati);
-
-  vtkSmartPointer<vtkUnstructuredGridVolumeMapper> mapper;
-  vtkTetVolumeMapper* ours = nullptr;
-  if (name == "raycast")
-  {
-    auto m = vtkSmartPointer<vtkGPUTetraRayCastMapper>::New();
-    ours = m;
-    mapper = m;
-  }
-  else if (name == "cellproj")
-  {
-    auto m = vtkSmartPointer<vtkGPUCellProjectionMapper>::New();
-    ours = m;
-    mapper = m;
-  }
-  else
-  {
-    mapper = vtkSmartPointer<vtkProjectedTetrahedraMapper>::New();
-  }
-  if (ours)
-  {
-    ours->CollectStatisticsOff();
-    ours->SetInputData(data);
-  }
-  else
-  {
-    mapper->SetInputData(vtkUnstructuredGrid::SafeDownCast(data));
-  }
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  volume->SetProperty(prop);
-  ren->AddVolume(volume);
   vtkCamera* cam = ren->GetActiveCamera();
-  SetCamera(cam, data, camKind);
+  std::vector<Live> live(o.Mappers.size());
+  for (size_t k = 0; k < live.size(); ++k)
+  {
+    Live& l = live[k];
+    const std::string& name = o.Mappers[k];
+    l.R.Mapper = name;
+    l.R.Size = size;
+    l.R.Camera = camKind;
+    if (name == "raycast")
+    {
+      auto m = vtkSmartPointer<vtkGPUTetraRayCastMapper>::New();
+      l.Ours = m;
+      l.Mapper = m;
+    }
+    else if (name == "cellproj")
+    {
+      auto m = vtkSmartPointer<vtkGPUCellProjectionMapper>::New();
+      l.Ours = m;
+      l.Mapper = m;
+    }
+    else
+    {
+      l.Mapper = vtkSmartPointer<vtkProjectedTetrahedraMapper>::New();
+    }
+    if (l.Ours)
+    {
+      l.Ours->CollectStatisticsOff();
+      l.Ours->SetInputData(data);
+    }
+    else
+    {
+      l.Mapper->SetInputData(vtkUnstructuredGrid::SafeDownCast(data));
+    }
+    l.Volume = vtkSmartPointer<vtkVolume>::New();
+    l.Volume->SetMapper(l.Mapper);
+    l.Volume->SetProperty(prop);
+    ren->AddVolume(l.Volume);
+  }
 
-  double t0 = vtkTimerLog::GetUniversalTime();
-  win->Render();
-  win->WaitForCompletion();
-  row.FirstFrameMs = 1000.0 * (vtkTimerLog::GetUniversalTime() - t0);
-  if (ours && ours->GetLastInputError()[0])
+  // First frames (preparation and upload included) and warm-up, one mapper
+  // at a time, with the driver's free memory before and after.
+  for (size_t k = 0; k < live.size(); ++k)
   {
-    row.Error = ours->GetLastInputError();
+    Live& l = live[k];
+    SetCamera(cam, data, camKind);
+    win->MakeCurrent();
+    const long long freeBefore = FreeGPUMemoryKiB(nvx, ati);
+    const double t0 = vtkTimerLog::GetUniversalTime();
+    Render(win, live, k);
+    l.R.FirstFrameMs = 1000.0 * (vtkTimerLog::GetUniversalTime() - t0);
+    if (l.Ours && l.Ours->GetLastInputError()[0])
+    {
+      l.R.Error = l.Ours->GetLastInputError();
+    }
+    for (int i = 0; i < o.Warmup; ++i)
+    {
+      Render(win, live, k);
+    }
+    win->MakeCurrent();
+    const long long freeAfter = FreeGPUMemoryKiB(nvx, ati);
+    if (freeBefore >= 0 && freeAfter >= 0)
+    {
+      l.R.FreeKiBDrop = freeBefore - freeAfter;
+    }
   }
-  for (int i = 0; i < o.Warmup; ++i)
-  {
-    win->Render();
-    win->WaitForCompletion();
-  }
+
   // A small orbit: a camera that never moves would let the cell projection
   // skip its sort, which VTK PT never does.
+  SetCamera(cam, data, camKind);
   const double step = 360.0 / o.Frames;
-  std::vector<double> mapperMs;
   for (int i = 0; i < o.Frames; ++i)
   {
     cam->Azimuth(step);
-    t0 = vtkTimerLog::GetUniversalTime();
-    win->Render();
-    win->WaitForCompletion();
-    row.FrameMs.push_back(1000.0 * (vtkTimerLog::GetUniversalTime() - t0));
-    if (ours)
+    for (size_t k = 0; k < live.size(); ++k)
     {
-      mapperMs.push_back(ours->GetLastFrameMilliseconds());
+      const double t0 = vtkTimerLog::GetUniversalTime();
+      Render(win, live, k);
+      live[k].R.FrameMs.push_back(1000.0 * (vtkTimerLog::GetUniversalTime() - t0));
+      if (live[k].Ours)
+      {
+        live[k].MapperMs.push_back(live[k].Ours->GetLastFrameMilliseconds());
+      }
     }
   }
-  row.MedianMs = Quantile(row.FrameMs, 0.5);
-  row.Q1Ms = Quantile(row.FrameMs, 0.25);
-  row.Q3Ms = Quantile(row.FrameMs, 0.75);
-  row.MinMs = *std::min_element(row.FrameMs.begin(), row.FrameMs.end());
-  if (ours)
+
+  std::vector<Row> rows;
+  for (size_t k = 0; k < live.size(); ++k)
   {
-    row.MapperMedianMs = Quantile(mapperMs, 0.5);
-    // Untimed: the count of ray-tet steps (ray caster) or tets drawn
-    // (cell projection) at the first camera.
+    Live& l = live[k];
+    Row& r = l.R;
+    r.MedianMs = Quantile(r.FrameMs, 0.5);
+    r.Q1Ms = Quantile(r.FrameMs, 0.25);
+    r.Q3Ms = Quantile(r.FrameMs, 0.75);
+    r.MinMs = *std::min_element(r.FrameMs.begin(), r.FrameMs.end());
+    // Untimed: the picture, and ray-tet steps (ray caster) or tets drawn
+    // (cell projection), at the first camera.
     SetCamera(cam, data, camKind);
-    ours->CollectStatisticsOn();
-    win->Render();
-    win->WaitForCompletion();
-    row.TetVisits = ours->GetLastTetsVisited();
-    row.GPUBytes = ours->GetGPUMemoryBytes();
+    if (l.Ours)
+    {
+      r.MapperMedianMs = Quantile(l.MapperMs, 0.5);
+      l.Ours->CollectStatisticsOn();
+    }
+    Render(win, live, k);
+    if (l.Ours)
+    {
+      r.TetVisits = l.Ours->GetLastTetsVisited();
+      r.GPUBytes = l.Ours->GetGPUMemoryBytes();
+    }
+    Grab(win, r, o.Out, size == o.Sizes.front());
+    rows.push_back(r);
   }
-  win->MakeCurrent();
-  const long long freeAfter = FreeGPUMemoryKiB(nvx, ati);
-  if (freeBefore >= 0 && freeAfter >= 0)
+  for (Live& l : live)
   {
-    row.FreeKiBDrop = freeBefore - freeAfter;
+    ren->RemoveVolume(l.Volume);
+    l.Mapper->ReleaseGraphicsResources(win);
   }
-  ren->RemoveVolume(volume);
-  mapper->ReleaseGraphicsResources(win);
-  return row;
+  return rows;
 }
 }
 
@@ -574,10 +656,9 @@ int main(int argc, char* argv[])
   {
     for (const auto& camKind : o.Cameras)
     {
-      for (const auto& name : o.Mappers)
+      for (const Row& r : RunScene(win, ren, data, prop, size, camKind, o, nvx, ati))
       {
-        Row r = RunOne(win, ren, data, prop, name, size, camKind, o, nvx, ati);
-        std::cout << name << " " << size << "^2 " << camKind << ": median " << r.MedianMs
+        std::cout << r.Mapper << " " << size << "^2 " << camKind << ": median " << r.MedianMs
                   << " ms (first " << r.FirstFrameMs << " ms)"
                   << (r.Error.empty() ? "" : " ERROR " + r.Error) << std::endl;
         rows.push_back(r);
@@ -607,7 +688,8 @@ int main(int argc, char* argv[])
      << ",\n  \"dataset\": \"LOX post (PLOT3D function 153, block 0, split into tets)\""
      << ",\n  \"tets\": " << tets << ",\n  \"load_ms\": " << JsonNumber(loadMs)
      << ",\n  \"frames\": " << o.Frames << ",\n  \"warmup\": " << o.Warmup
-     << ",\n  \"orbit\": \"Azimuth(360/frames) before each timed frame; Render() + glFinish\""
+     << ",\n  \"orbit\": \"Azimuth(360/frames) before each orbit position, drawn by every mapper "
+        "in turn (interleaved); each frame Render() + glFinish\""
      << ",\n  \"loaded_libraries\": [";
   const std::vector<std::string> libs = LoadedLibraries();
   for (size_t i = 0; i < libs.size(); ++i)
@@ -632,6 +714,8 @@ int main(int argc, char* argv[])
        << ", \"gpu_mesh_bytes\": " << (r.GPUBytes >= 0 ? std::to_string(r.GPUBytes) : "null")
        << ", \"driver_free_kib_drop\": "
        << (r.FreeKiBDrop >= 0 ? std::to_string(r.FreeKiBDrop) : "null")
+       << ", \"lit_fraction\": " << JsonNumber(r.LitFraction)
+       << ", \"image\": " << (r.Image.empty() ? "null" : JsonString(r.Image))
        << ", \"error\": " << (r.Error.empty() ? "null" : JsonString(r.Error))
        << ", \"frame_ms\": [";
     for (size_t k = 0; k < r.FrameMs.size(); ++k)
@@ -651,10 +735,11 @@ int main(int argc, char* argv[])
     tx << "GPU memory (NVX): " << nvxDedicated / 1024 << " MiB dedicated\n";
   }
   tx << "LOX post, " << tets << " tets; " << o.Warmup << " warm-up + " << o.Frames
-     << " timed frames over an orbit; median (quartiles) ms; x VTK PT = VTK PT's median / this\n";
+     << " timed frames over an orbit, mappers interleaved; median (quartiles) ms;\n"
+     << "x VTK PT = VTK PT's median / this\n";
   char line[512];
-  std::snprintf(line, sizeof(line), "%-9s %5s %-9s %10s %19s %8s %10s %12s %10s\n", "mapper",
-    "size", "camera", "median", "quartiles", "x VTKPT", "first", "visits/s", "GPU MiB");
+  std::snprintf(line, sizeof(line), "%-9s %5s %-9s %10s %19s %8s %10s %12s %8s %5s\n", "mapper",
+    "size", "camera", "median", "quartiles", "x VTKPT", "first", "visits/s", "GPU MiB", "lit");
   tx << line;
   for (const Row& r : rows)
   {
@@ -669,14 +754,17 @@ int main(int argc, char* argv[])
     const double s = r.MedianMs / 1000.0;
     char q[64];
     std::snprintf(q, sizeof(q), "%.1f-%.1f", r.Q1Ms, r.Q3Ms);
-    std::snprintf(line, sizeof(line), "%-9s %5d %-9s %10.1f %19s %8.2f %10.1f %12.3g %10.1f%s\n",
-      r.Mapper.c_str(), r.Size, r.Camera.c_str(), r.MedianMs, q, pt / r.MedianMs,
-      r.FirstFrameMs, r.TetVisits >= 0 ? r.TetVisits / s : tets / s,
-      r.GPUBytes >= 0 ? r.GPUBytes / 1048576.0 : NAN, r.Error.empty() ? "" : "  ERROR");
+    std::snprintf(line, sizeof(line),
+      "%-9s %5d %-9s %10.1f %19s %8.2f %10.1f %12.3g %8.1f %5.2f%s\n", r.Mapper.c_str(), r.Size,
+      r.Camera.c_str(), r.MedianMs, q, pt / r.MedianMs, r.FirstFrameMs,
+      r.TetVisits >= 0 ? r.TetVisits / s : tets / s,
+      r.GPUBytes >= 0 ? r.GPUBytes / 1048576.0 : NAN, r.LitFraction,
+      r.Error.empty() ? "" : "  ERROR");
     tx << line;
   }
   tx << "visits/s: ray-tet steps (ray caster) or tets drawn (cell projection) per second at\n"
-        "the first camera; for VTK PT, mesh tets per second.  GPU MiB: our mesh buffers.\n";
+        "the first camera; for VTK PT, mesh tets per second.  GPU MiB: our mesh buffers.\n"
+        "lit: fraction of pixels not black at the first camera (PNGs at the first size).\n";
   tx.close();
   std::ifstream back(o.Out + "/bench.txt");
   std::cout << back.rdbuf();

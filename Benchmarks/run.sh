@@ -65,7 +65,7 @@ start_xvfb() {
   # come from the bundle.
   [ -x /usr/bin/xkbcomp ] || missing+=("/usr/bin/xkbcomp (Debian/Ubuntu: apt-get install x11-xkb-utils; RHEL: dnf install xorg-x11-xkb-utils)")
   if [ ! -e /usr/lib/x86_64-linux-gnu/dri/swrast_dri.so ]; then
-    missing+=("/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so, Mesa's GLX server side for Xvfb (Debian/Ubuntu: apt-get install libgl1-mesa-dri)")
+    missing+=("/usr/lib/x86_64-linux-gnu/dri/swrast_dri.so, Mesa's GLX server side for Xvfb (Debian/Ubuntu: apt-get install libgl1-mesa-dri; elsewhere link that path to the distribution's swrast_dri.so, e.g. /usr/lib64/dri/swrast_dri.so)")
   fi
   if [ ${#missing[@]} -gt 0 ]; then
     say "the carried Xvfb cannot start here; install:"

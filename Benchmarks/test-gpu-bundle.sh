@@ -3,7 +3,8 @@
 # the system's VTK and our build tree hidden (a private mount namespace binds
 # /dev/null over every /usr/lib/*/libvtk* file and an empty dir over the build's
 # lib/), on the bundle's own Xvfb.  Asserts that every libvtk* the benchmark
-# loads comes from the bundle, that all three mappers produce frame times,
+# loads comes from the bundle, that all three mappers produce frame times
+# and a picture (70% of the pixels lit),
 # and that the archive is within 60 MiB.  Exit 77 (skipped) without
 # permission for a mount namespace.
 #
@@ -57,6 +58,9 @@ assert r["tets"] == 513375, r["tets"]
 for name, row in rows.items():
     assert row["error"] is None, (name, row["error"])
     assert len(row["frame_ms"]) == 2 and row["median_ms"] > 0, (name, row)
+    # LOX post covers 70% of the oblique view; an empty frame would be fast.
+    assert row["lit_fraction"] > 0.6, (name, row["lit_fraction"])
+    assert os.path.isfile(os.path.join(os.path.dirname(sys.argv[1]), row["image"])), row["image"]
 for name in ("raycast", "cellproj"):
     assert rows[name]["gpu_mesh_bytes"] > 0 and rows[name]["tet_visits_first_camera"] > 0, name
 assert r["gl_renderer"], "no GL renderer string"
