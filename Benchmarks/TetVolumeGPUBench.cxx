@@ -616,6 +616,14 @@ int main(int argc, char* argv[])
   vtkSmartPointer<vtkVolumeProperty> prop = MakeProperty(data);
 
   vtkNew<vtkRenderWindow> win;
+  const char* display = std::getenv("DISPLAY");
+  if (std::string(win->GetClassName()) == "vtkXOpenGLRenderWindow" && !(display && *display))
+  {
+    // VTK's X window aborts without a display; say why instead.
+    std::cerr << "error: DISPLAY is not set and this build's render window needs X "
+                 "(vtkXOpenGLRenderWindow); set DISPLAY or use run.sh, which starts an Xvfb\n";
+    return 1;
+  }
   win->SetMultiSamples(0);
   // Offscreen: the framebuffer object may exceed the X screen (2048^2 on
   // a 1280x1024 Xvfb).

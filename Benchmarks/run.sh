@@ -80,11 +80,13 @@ start_xvfb() {
   LD_LIBRARY_PATH="$LIBS" "$HERE/bin/Xvfb" ":$n" -screen 0 1280x1024x24 -noreset \
     -nolisten tcp -xkbdir "$HERE/share/xkb" > "$OUT/xvfb.log" 2>&1 &
   XVFB_PID=$!
-  for _ in $(seq 1 100); do
+  # A loaded machine can take seconds to bring Xvfb up.
+  for _ in $(seq 1 300); do
     [ -e "/tmp/.X11-unix/X$n" ] && break
     kill -0 "$XVFB_PID" 2>/dev/null || { say "Xvfb exited; its log:"; cat "$OUT/xvfb.log" >&2; exit 1; }
     sleep 0.1
   done
+  [ -e "/tmp/.X11-unix/X$n" ] || { say "Xvfb :$n did not come up in 30 s; its log:"; cat "$OUT/xvfb.log" >&2; exit 1; }
   export DISPLAY=":$n"
   say "Xvfb on $DISPLAY (log: $OUT/xvfb.log)"
 }

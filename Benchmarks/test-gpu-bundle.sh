@@ -4,7 +4,7 @@
 # /dev/null over every /usr/lib/*/libvtk* file and an empty dir over the build's
 # lib/), on the bundle's own Xvfb.  Asserts that every libvtk* the benchmark
 # loads comes from the bundle, that all three mappers produce frame times
-# and a picture (70% of the pixels lit),
+# and a picture (over 60% of the pixels lit; LOX post covers 70%),
 # and that the archive is within 60 MiB.  Exit 77 (skipped) without
 # permission for a mount namespace.
 #

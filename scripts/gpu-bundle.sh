@@ -79,7 +79,9 @@ carry_deps() {
     [ -n "$pkg" ] || pkg=$(dpkg -S "$path" 2>/dev/null | head -1 | cut -d: -f1 || true)
     if [ -n "$pkg" ]; then
       echo "carried ${dest#$B/}/$soname from $pkg $(dpkg-query -W -f='${Version}' "$pkg")" >> "$MANIFEST.tmp"
-      [ -f "/usr/share/doc/$pkg/copyright" ] && cp "/usr/share/doc/$pkg/copyright" "$B/licenses/$pkg.copyright"
+      if [ -f "/usr/share/doc/$pkg/copyright" ]; then
+        cp "/usr/share/doc/$pkg/copyright" "$B/licenses/$pkg.copyright"
+      fi
     else
       echo "carried ${dest#$B/}/$soname (built here: $real)" >> "$MANIFEST.tmp"
     fi
