@@ -35,7 +35,7 @@ if [ -f "$HERE/lib/REQUIRES" ]; then
   need=$(grep -o 'GLIBC_[0-9.]*' "$HERE/lib/REQUIRES" | sed 's/GLIBC_//')
   have=$(getconf GNU_LIBC_VERSION 2>/dev/null | awk '{print $2}')
   if [ -n "$need" ] && [ -n "$have" ] &&
-     [ "$(printf '%s\n%s\n' "$need" "$have" | sort -V | head -1)" != "$need" ]; then
+     [ "$(printf '%s\n%s\n' "$need" "$have" | sort -V | sed -n 1p)" != "$need" ]; then
     say "this machine has glibc $have; the bundle needs $(cat "$HERE/lib/REQUIRES")"
     say "(Debian 12, Ubuntu 23.04 or newer, RHEL 10).  Rebuild the bundle on an older"
     say "distribution, or run it in a debian:12 container with the GPU passed through."

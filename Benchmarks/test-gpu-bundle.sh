@@ -10,6 +10,7 @@
 #
 # usage: test-gpu-bundle.sh SOURCE_DIR BUILD_DIR
 set -euo pipefail
+trap 'echo "test-gpu-bundle: failed at line $LINENO: $BASH_COMMAND" >&2' ERR
 SRC=$1
 BUILD=$2
 WORK="$BUILD/Testing/gpu-bundle"

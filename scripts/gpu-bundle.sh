@@ -9,6 +9,7 @@
 #
 # usage: scripts/gpu-bundle.sh BUILD_DIR OUT_DIR
 set -euo pipefail
+trap 'echo "gpu-bundle: failed at line $LINENO: $BASH_COMMAND" >&2' ERR
 
 BUILD=$(cd "${1:-build}" && pwd)
 OUTDIR=$(mkdir -p "${2:-out}" && cd "${2:-out}" && pwd)
@@ -75,8 +76,8 @@ carry_deps() {
     cp -L "$path" "$dest/$soname"
     local real pkg
     real=$(readlink -f "$path")
-    pkg=$(dpkg -S "$real" 2>/dev/null | head -1 | cut -d: -f1 || true)
-    [ -n "$pkg" ] || pkg=$(dpkg -S "$path" 2>/dev/null | head -1 | cut -d: -f1 || true)
+    pkg=$(dpkg -S "$real" 2>/dev/null | sed -n 1p | cut -d: -f1 || true)
+    [ -n "$pkg" ] || pkg=$(dpkg -S "$path" 2>/dev/null | sed -n 1p | cut -d: -f1 || true)
     if [ -n "$pkg" ]; then
       echo "carried ${dest#$B/}/$soname from $pkg $(dpkg-query -W -f='${Version}' "$pkg")" >> "$MANIFEST.tmp"
       if [ -f "/usr/share/doc/$pkg/copyright" ]; then
@@ -94,22 +95,25 @@ carry_deps "$B/bin/TetVolumeGPUBench"
 carry_deps "$B/bin/Xvfb"
 # The headless EGL window (when the module has it) opens libEGL.so.1 with
 # dlopen, so ldd does not see it: the dispatcher travels anyway.
+# (Pipes are read whole: a reader that stops early fails them under pipefail.)
+LDCACHE=$(ldconfig -p)
 for extra in libEGL.so.1 libOpenGL.so.0; do
-  p=$(ldconfig -p | awk -v n="$extra" '$1 == n && /x86-64/ {print $NF; exit}')
+  p=$(awk -v n="$extra" '$1 == n && /x86-64/ {print $NF}' <<<"$LDCACHE" | sed -n 1p)
   if [ -n "$p" ] && [ -z "${SEEN[$extra]:-}" ]; then
     SEEN[$extra]=1
     cp -L "$p" "$B/lib/glvnd/$extra"
-    echo "carried lib/glvnd/$extra from $(dpkg -S "$(readlink -f "$p")" | head -1 | cut -d: -f1)" >> "$MANIFEST.tmp"
+    echo "carried lib/glvnd/$extra from $(dpkg -S "$(readlink -f "$p")" | sed -n 1p | cut -d: -f1)" >> "$MANIFEST.tmp"
   fi
 done
 cp "$SRC/LICENSE"* "$B/licenses/" 2>/dev/null || true
 
 # Nothing of VTK may resolve outside the bundle.
 for f in "$B/bin/TetVolumeGPUBench" "$B"/lib/*.so*; do
-  if LD_LIBRARY_PATH="$B/lib:$B/lib/glvnd" ldd "$f" | grep -E 'libvtk.* => /' | grep -v "=> $B/"; then
+  deps=$(LD_LIBRARY_PATH="$B/lib:$B/lib/glvnd" ldd "$f")
+  if grep -E 'libvtk.* => /' <<<"$deps" | grep -v "=> $B/"; then
     die "$f: a VTK library resolves outside the bundle"
   fi
-  if LD_LIBRARY_PATH="$B/lib:$B/lib/glvnd" ldd "$f" | grep -q 'not found'; then
+  if grep -q 'not found' <<<"$deps"; then
     die "$f: a library is not found inside the bundle"
   fi
 done
