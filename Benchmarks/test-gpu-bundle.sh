@@ -17,8 +17,8 @@ WORK="$BUILD/Testing/gpu-bundle"
 rm -rf "$WORK"
 mkdir -p "$WORK"
 
-if ! unshare -m true 2>/dev/null; then
-  echo "SKIP: no private mount namespace here (unshare -m needs CAP_SYS_ADMIN)"
+if ! unshare -m sh -c 'mount --bind "$1" "$1"' _ "$WORK" 2>/dev/null; then
+  echo "SKIP: no private mount namespace with bind mounts here (needs CAP_SYS_ADMIN)"
   exit 77
 fi
 
