@@ -66,8 +66,9 @@ endforeach ()
 # runs these outside xvfb-run), through vtkTetHeadlessRenderWindow: with
 # OSMesa, preloaded ahead of libGL with a glXGetProcAddressARB that hands
 # GLEW OSMesa's functions (Cxx/TetVolumeOSMesaPreload.cxx), and with EGL.
-# Same baselines and bounds.  Not labelled cxx/gl: the sanitizer run keeps
-# to the X window (ASan must come first in the process, before any preload).
+# Same baselines and bounds.  Not labelled cxx/gl (nor egl: ctest's -L gl is
+# a regular expression): the sanitizer run keeps to the X window (ASan must
+# come first in the process, before any preload).
 add_library(TetVolumeOSMesaPreload MODULE Cxx/TetVolumeOSMesaPreload.cxx)
 target_link_libraries(TetVolumeOSMesaPreload PRIVATE ${CMAKE_DL_LIBS})
 # The image tests (baselines) and the window's own run on both; the slower
@@ -97,7 +98,7 @@ foreach (platform IN ITEMS OSMesa EGL)
         -D "${TETVOLUME_DATA_DIR}" -V "${TETVOLUME_BASELINE_DIR}/${test}.png"
         -T "${TETVOLUME_TEMP_DIR}/${lower}" ${${test}_ARGS})
     set_tests_properties("Offscreen.${platform}.${test}" PROPERTIES TIMEOUT 600
-      LABELS "offscreen;${lower}"
+      LABELS "offscreen;${platform}"
       ENVIRONMENT "${tetvolume_offscreen_${lower}_env}"
       ENVIRONMENT_MODIFICATION "DISPLAY=unset:")
   endforeach ()
