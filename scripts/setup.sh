@@ -34,7 +34,7 @@ fi
 # 0.46.5 is the newest that imports with VTK 9.1; installed without deps so
 # pip never pulls a PyPI vtk.
 VENV=.venv
-STAMP="$VENV/.tetvolume-setup-5"
+STAMP="$VENV/.tetvolume-setup-6"
 if [ ! -f "$STAMP" ]; then
   [ -x "$VENV/bin/python" ] || /usr/bin/python3 -m venv --system-site-packages "$VENV"
   PIP="$VENV/bin/python -m pip --disable-pip-version-check -q"

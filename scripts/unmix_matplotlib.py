@@ -12,8 +12,10 @@ import subprocess
 import sys
 import sysconfig
 
-MIXED = {"matplotlib", "contourpy", "cycler", "fonttools", "kiwisolver", "pillow", "pyparsing",
-         "python-dateutil"}
+# numpy too: the pip matplotlib pulled a numpy 2 into older venvs, which then
+# shadows Debian's numpy 1.24 that Debian's matplotlib and VTK are built for.
+MIXED = {"matplotlib", "contourpy", "cycler", "fonttools", "kiwisolver", "numpy", "pillow",
+         "pyparsing", "python-dateutil"}
 
 site = sysconfig.get_paths()["purelib"]
 here = sorted({d.metadata["Name"] for d in md.distributions(path=[site])

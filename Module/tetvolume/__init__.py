@@ -21,6 +21,15 @@ from vtkmodules import vtkRenderingVolumeOpenGL2 as _vtkRenderingVolumeOpenGL2  
 
 from .vtkRenderingTetVolume import *  # noqa: F401,F403
 
+# Without an X display the module's factory gives vtkTetHeadlessRenderWindow;
+# pyvista knows headless VTK only by class names with EGL or OSOpenGL in them
+# and would warn "not running an xserver" on every off-screen plotter.
+import os as _os
+import sys as _sys
+
+if _sys.platform.startswith("linux") and not _os.environ.get("DISPLAY"):
+    _os.environ.setdefault("ALLOW_PLOTTING", "true")
+
 __version__ = "0.1.0"
 
 _SUBMODULES = ("cli", "errors", "images", "readers", "render", "tetrahedralize", "transfer",
