@@ -33,8 +33,14 @@ demo: build
 test: build
 	@cd $(BUILD) && $(XVFB) ctest --output-on-failure -j 1
 
+# The benchmarks, then the full random camera sweep (both mappers against
+# the exact reference, 600 scenes over the six meshes; table and worst
+# scenes in out/bench/sweep.txt, see docs/BENCHMARKS.md).
 bench: build
 	@$(XVFB) $(PY) -m tetvolume bench --data Data --out out/bench
+	@mkdir -p out/bench
+	@$(XVFB) $(PY) -m tetvolume sweep --data Data --seed 1 --count 600 --worst 20 --quiet \
+	  | tee out/bench/sweep.txt
 
 # The C++ suite with AddressSanitizer and UndefinedBehaviorSanitizer.  Leaks
 # are checked on the tests that use no GL; the GL tests run with leak

@@ -7,6 +7,7 @@ Subcommands::
     tetvolume compare A.png B.png [--diff D.png]
     tetvolume demo --data DIR --out DIR
     tetvolume bench ...          (tetvolume/bench.py, when it is there)
+    tetvolume sweep [--seed S] [--count N] [--scene I] ...
 
 Errors in what the user gave (missing files, unknown arrays, unreadable
 formats, input that is not a volume, a bad option value) print one line on
@@ -176,6 +177,36 @@ def _build_parser():
     p.add_argument("--quiet", action="store_true", help="no progress messages")
     p.set_defaults(run=_cmd_demo)
 
+    # sweep ------------------------------------------------------------------
+    from .sweep import KINDS, MESHES
+
+    p = sub.add_parser(
+        "sweep", help="random cameras, both mappers against the exact reference",
+        description="Render seeded random scenes (camera kinds: " + ", ".join(KINDS) + ") with "
+                    "vtkGPUTetraRayCastMapper and vtkGPUCellProjectionMapper and compare each "
+                    "with vtkTetVolumeReference; print a table per kind and the worst scenes, "
+                    "each with the command that renders it again (see tetvolume/sweep.py).")
+    p.add_argument("--data", default="Data", metavar="DIR", help="the data folder (default Data)")
+    p.add_argument("--seed", type=int, default=1, metavar="S", help="the seed (default 1)")
+    p.add_argument("--count", type=_positive_int, default=300, metavar="N",
+                   help="scenes 0..N-1 of the seed (default 300), less those --meshes and "
+                        "--kinds leave out")
+    p.add_argument("--scene", type=int, metavar="I", help="render scene I of the seed only")
+    p.add_argument("--meshes", nargs="+", default=list(MESHES), metavar="NAME",
+                   help="the meshes to keep (default all: " + " ".join(MESHES) + ")")
+    p.add_argument("--kinds", nargs="+", default=list(KINDS), metavar="KIND",
+                   help="the camera kinds to keep (default all)")
+    p.add_argument("--save", metavar="DIR", help="write each mapper's, the reference's and the "
+                   "difference's picture (x16) into DIR")
+    p.add_argument("--worst", type=int, default=10, metavar="N",
+                   help="list the N worst results (default 10)")
+    p.add_argument("--check", action="store_true",
+                   help="exit with status 1 when a scene fails the issues' bounds")
+    p.add_argument("--max-error", type=_finite_float, metavar="E",
+                   help="exit with status 1 when a pixel is off by more than E/255")
+    p.add_argument("--quiet", action="store_true", help="no line per scene")
+    p.set_defaults(run=_cmd_sweep)
+
     # bench (arguments are passed through; see _run_bench) -------------------
     sub.add_parser("bench", add_help=False,
                    help="benchmarks (tetvolume/bench.py; 'tetvolume bench --help' for its options)")
@@ -335,6 +366,16 @@ def _cmd_demo(args):
     run_demo(args.data, args.out, size=tuple(args.size),
              progress=ProgressPrinter(enabled=not args.quiet))
     return 0
+
+
+# ---------------------------------------------------------------------------
+# sweep
+
+
+def _cmd_sweep(args):
+    from .sweep import main as sweep_main
+
+    return sweep_main(args)
 
 
 # ---------------------------------------------------------------------------
