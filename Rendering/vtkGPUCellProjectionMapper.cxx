@@ -85,6 +85,7 @@ public:
   vtkSmartPointer<vtkOpenGLIndexBufferObject> FaceIndices;
   vtkShaderProgram* DrawProgram = nullptr; // owned by the shader cache
   std::string DrawVariant;
+  float GrowPixels = 0.0625f; // each tet's growth, see vtkTetProjectionVS
   vtkNew<vtkTetCompositePass> Composite;
   vtkSmartPointer<vtkTetBufferTexture> Order = vtkSmartPointer<vtkTetBufferTexture>::New();
 
@@ -184,6 +185,12 @@ public:
     const bool indices =
       this->FaceIndices->Upload(ChunkFaceIndices(), vtkOpenGLBufferObject::ElementArrayBuffer);
     this->EmptyVAO->Release();
+    GLint subpixelBits = 4; // the least GL allows
+    glGetIntegerv(GL_SUBPIXEL_BITS, &subpixelBits);
+    // 16 snapping steps, at least 1/16 pixel whatever a driver says (as the
+    // ray caster's entry faces, vtkTetRayCastEntryVS).
+    this->GrowPixels =
+      std::max(16.0f / static_cast<float>(1 << std::min(std::max(subpixelBits, 4), 12)), 0.0625f);
     return indices && composite && this->DrawProgram;
   }
 };
@@ -431,6 +438,7 @@ void vtkGPUCellProjectionMapper::RenderVolume(
   const float viewport[2] = { static_cast<float>(width), static_cast<float>(height) };
   draw->SetUniform2f("tetViewportSize", viewport);
   draw->SetUniform4f("tetEye", glm::value_ptr(eye));
+  draw->SetUniformf("tetGrowPixels", gl.GrowPixels);
   gl.EmptyVAO->Bind();
   gl.FaceIndices->Bind();
   // Faces seen from outside wind counter-clockwise on screen unless the

@@ -22,6 +22,7 @@ set(tetvolume_cxx_tests
   TestGPUCellProjectionBadInput
   TestGPUCellProjectionLifecycle
   TestGPUCellProjectionProjectedTetrahedra
+  TestGPUCellProjectionWatertight
   )
 set(tetvolume_test_sources)
 foreach (test IN LISTS tetvolume_cxx_tests)

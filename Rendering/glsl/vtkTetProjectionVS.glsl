@@ -5,13 +5,16 @@
 // Vertex k is corner k % 4 of the tet in slot k / 4 of the back-to-front
 // order.  A tet that no face is seen of from outside holds the eye (or has
 // it on its boundary): it swaps two corners, which turns every face round,
-// so its back faces are drawn instead.  Faces whose plane passes through the
-// eye (to a relative 1e-5) project to a line, which the rasterizer's
-// snapping can widen into a sliver of either winding over a pixel the tet's
-// other faces already cover: the fragment shader drops them (tetEdgeOn).
-// The fragment shader gets the tet as flat values: a vertex, the gradients
-// of three barycentric coordinates, the four scalars, the TF interval of the
-// smallest, and which of its triangles are such faces.
+// so its back faces are drawn instead.
+// Watertight: the tet is drawn grown about its incentre, its face planes
+// moved out by tetGrowPixels at its farthest corner (16 steps of the
+// rasterizer's snapping, as the ray caster's entry faces) and by far more
+// than the rounding of its coordinates, so every pixel whose ray meets the
+// tet gets one fragment of it (the front faces of any tet, or the back faces
+// of one holding the eye, cover its outline once); the fragment shader then
+// decides by the walk's exact side tests whether the ray really crosses it.
+// The fragment shader gets the tet as flat values: its vertex ids and
+// positions, the four scalars and the TF interval of the smallest.
 //TET::Common
 //TET::PreIntegration
 uniform isamplerBuffer tetOrder;    // tet ids, back to front
@@ -19,14 +22,14 @@ uniform isamplerBuffer tetVertices; // positively oriented vertex ids per tet (p
                                     // TET_VERTEX_BITS each)
 uniform mat4 tetMVP;                // normalized mesh frame -> clip
 uniform vec4 tetEye;                // eye (w = 1) or direction to the viewer (w = 0)
+uniform float tetGrowPixels;        // 16 rasterizer snapping steps, >= 1/16
+flat out ivec4 tetIds;
 flat out vec3 tetP0;
-flat out vec3 tetG1;
-flat out vec3 tetG2;
-flat out vec3 tetG3;
+flat out vec3 tetP1;
+flat out vec3 tetP2;
+flat out vec3 tetP3;
 flat out vec4 tetS;
 flat out int tetInterval;
-flat out int tetEdgeOn; // bit f: triangle f of the tet (gl_PrimitiveID % 4) seen edge-on
-flat out vec4 tetGradientLengths; // |gradient| of each barycentric coordinate
 
 void main()
 {
@@ -70,41 +73,57 @@ void main()
   vec3 toEye = tetEye.xyz - tetEye.w * p0;
   vec4 inward = vec4(0.0, dot(g1, toEye), dot(g2, toEye), dot(g3, toEye));
   inward.x = tetEye.w - inward.y - inward.z - inward.w;
-  // Rounding tolerance: the eye within a relative 1e-5 of a face's plane is
-  // on it (inside it, and the face seen edge-on).
+  // The growth: delta in the frame, a pixel at depth w spanning about
+  // w / (pixels * |row|) of it; at least 1e-5 of the coordinates.
+  vec4 w4 = vec4(
+    (tetMVP * vec4(p0, 1.0)).w, (tetMVP * vec4(p1, 1.0)).w, (tetMVP * vec4(p2, 1.0)).w,
+    (tetMVP * vec4(p3, 1.0)).w);
+  float wMax = max(max(w4.x, w4.y), max(w4.z, w4.w));
+  float pixels = 0.5 * max(tetViewportSize.x, tetViewportSize.y);
+  float rowScale = min(length(vec3(tetMVP[0][0], tetMVP[1][0], tetMVP[2][0])),
+    length(vec3(tetMVP[0][1], tetMVP[1][1], tetMVP[2][1])));
+  float size = max(max(max(length(p0), length(p1)), max(length(p2), length(p3))), 1.0);
+  float delta = max(1.0e-5 * size, tetGrowPixels * wMax / (pixels * max(rowScale, 1.0e-30)));
+  delta = min(delta, 1.0e-2 * size);
+  // |gradient i| is face i's area over 3 volumes: the incentre weighs the
+  // vertices by them, and 1 / their sum is the inradius.
   vec4 gradientLengths = vec4(length(g1 + g2 + g3), length(g1), length(g2), length(g3));
-  vec4 tolerance = 1.0e-5 * length(toEye) * gradientLengths;
+  float weights = dot(gradientLengths, vec4(1.0));
+  vec3 incentre = (gradientLengths.x * p0 + gradientLengths.y * p1 + gradientLengths.z * p2 +
+                    gradientLengths.w * p3) / weights;
+  // Rounding tolerance: the eye within a relative 1e-5 of a face's plane,
+  // or inside the grown tet, is on it.
+  vec4 tolerance = (1.0e-5 * length(toEye) + 2.0 * tetEye.w * delta) * gradientLengths;
   bool eyeInside = all(greaterThanEqual(inward, -tolerance));
-  bvec4 edgeOn = lessThanEqual(abs(inward), tolerance);
 
   bool missing = !(max(max(s.x, s.y), max(s.z, s.w)) < tetMissingScalar);
   if (missing || !(det > 0.0))
   {
     gl_Position = vec4(2.0, 2.0, 0.0, 1.0); // all four corners alike: no area
-    tetP0 = vec3(0.0);
-    tetG1 = tetG2 = tetG3 = vec3(0.0);
+    tetIds = ivec4(0);
+    tetP0 = tetP1 = tetP2 = tetP3 = vec3(0.0);
     tetS = vec4(0.0);
     tetInterval = 0;
-    tetEdgeOn = 0;
-    tetGradientLengths = vec4(0.0);
     return;
   }
+  tetIds = v;
   tetP0 = p0;
-  tetG1 = g1;
-  tetG2 = g2;
-  tetG3 = g3;
+  tetP1 = p1;
+  tetP2 = p2;
+  tetP3 = p3;
   tetS = s;
-  tetGradientLengths = gradientLengths;
 #ifdef TET_MAXIMUM_INTENSITY
   tetInterval = 0;
 #else
   tetInterval = tetFindInterval(min(min(s.x, s.y), min(s.z, s.w)));
 #endif
-  // Triangle f is the face opposite vertex f, but for the eye's tet, whose
-  // corners 2 and 3 swap, triangles 2 and 3 are the faces opposite 3 and 2.
-  edgeOn = eyeInside ? edgeOn.xywz : edgeOn;
-  tetEdgeOn = (edgeOn.x ? 1 : 0) | (edgeOn.y ? 2 : 0) | (edgeOn.z ? 4 : 0) | (edgeOn.w ? 8 : 0);
   int k = eyeInside && corner >= 2 ? 5 - corner : corner;
   vec3 p = k == 0 ? p0 : (k == 1 ? p1 : (k == 2 ? p2 : p3));
+  // Scaling about the incentre by 1 + delta / inradius moves every face
+  // plane out by delta; a sliver's corners would go far, so each moves at
+  // most 32 delta (the grown tet still holds the tet).
+  vec3 away = p - incentre;
+  float reach = length(away);
+  p += away * min(delta * weights, 32.0 * delta / max(reach, 1.0e-30));
   gl_Position = tetMVP * vec4(p, 1.0);
 }
