@@ -433,6 +433,7 @@ void vtkGPUCellProjectionMapper::RenderVolume(
   draw->SetUniformi("tetOpaqueDepth", opaqueDepth->GetTextureUnit());
   SetUniformMatrix(draw, "tetMVP", mvp);
   SetUniformMatrix(draw, "tetInvMVP", invMVP);
+  SetPixelRayUniforms(draw, invMVP);
   draw->SetUniformMatrix3x3("tetLengthMatrix", const_cast<float*>(glm::value_ptr(lengthMatrix)));
   draw->SetUniformf("tetLengthScale", static_cast<float>(frames.LengthScale));
   const float viewport[2] = { static_cast<float>(width), static_cast<float>(height) };

@@ -459,6 +459,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     walk->SetUniformi("tetEntry", gl.Entry->GetTextureUnit());
     walk->SetUniformi("tetOpaqueDepth", gl.OpaqueDepth->GetTextureUnit());
     SetUniformMatrix(walk, "tetInvMVP", invMVP);
+    SetPixelRayUniforms(walk, invMVP);
     walk->SetUniformMatrix3x3("tetLengthMatrix", const_cast<float*>(glm::value_ptr(lengthMatrix)));
     walk->SetUniformf("tetLengthScale", static_cast<float>(lengthScale));
     const float viewport[2] = { static_cast<float>(width), static_cast<float>(height) };
@@ -556,6 +557,7 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     entry->SetUniform4f("tetEntryEye", glm::value_ptr(eyeHomogeneous));
     entry->SetUniformf("tetGrowPixels", gl.GrowPixels);
     SetUniformMatrix(entry, "tetInvMVP", invMVP);
+    SetPixelRayUniforms(entry, invMVP);
     const float viewport[2] = { static_cast<float>(width), static_cast<float>(height) };
     entry->SetUniform2f("tetViewportSize", viewport);
     entry->SetUniformf("tetDepthOrigin", static_cast<float>(depthOrigin));

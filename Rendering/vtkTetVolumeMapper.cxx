@@ -79,6 +79,25 @@ void vtkTetVolumeMapper::SetUniformMatrix(
 }
 
 //------------------------------------------------------------------------------
+void vtkTetVolumeMapper::SetPixelRayUniforms(
+  vtkShaderProgram* program, const glm::dmat4& inverseMVP)
+{
+  // The near (z = -1) and far (z = 1) points of the rays are affine in NDC
+  // (x, y): a plane's points have one homogeneous w.
+  auto point = [&](double x, double y, double z) {
+    const glm::dvec4 p = inverseMVP * glm::dvec4(x, y, z, 1.0);
+    return glm::dvec3(p) / p.w;
+  };
+  const glm::dvec3 near0 = point(0, 0, -1), far0 = point(0, 0, 1);
+  const glm::dvec3 nearX = point(1, 0, -1) - near0, nearY = point(0, 1, -1) - near0;
+  const glm::dvec3 dirX = point(1, 0, 1) - far0 - nearX, dirY = point(0, 1, 1) - far0 - nearY;
+  const glm::mat3 near(glm::dmat3(near0, nearX, nearY));
+  const glm::mat3 dir(glm::dmat3(far0 - near0, dirX, dirY));
+  program->SetUniformMatrix3x3("tetRayNear", const_cast<float*>(glm::value_ptr(near)));
+  program->SetUniformMatrix3x3("tetRayDir", const_cast<float*>(glm::value_ptr(dir)));
+}
+
+//------------------------------------------------------------------------------
 glm::dmat4 vtkTetVolumeMapper::ToGLM(vtkMatrix4x4* m)
 {
   glm::dmat4 r;

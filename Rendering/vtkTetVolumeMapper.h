@@ -186,6 +186,13 @@ protected:
   static void SetUniformMatrix(vtkShaderProgram* program, const char* name, const glm::dmat4& m);
 
   /**
+   * Set tetRayNear and tetRayDir (vtkTetCommon.glsl, tetPixelRay) from the
+   * inverse MVP: the pixel ray's near-plane point and near-to-far vector as
+   * affine functions of the NDC (x, y), evaluated in double.
+   */
+  static void SetPixelRayUniforms(vtkShaderProgram* program, const glm::dmat4& inverseMVP);
+
+  /**
    * The GL state the mappers' passes change, as the scene had it, put back
    * when this goes out of scope.
    */

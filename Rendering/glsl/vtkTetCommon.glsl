@@ -3,6 +3,8 @@
 uniform samplerBuffer tetPoints;  // (x, y, z, point scalar) per point (RGBA32F)
 uniform samplerBuffer tetScalars; // per tet, with TET_CELL_SCALARS
 uniform mat4 tetInvMVP;           // clip space -> normalized mesh frame
+uniform mat3 tetRayNear;          // the pixel ray's near point, affine in NDC (x, y):
+uniform mat3 tetRayDir;           // columns at (0, 0), per x, per y; its near-to-far vector
 uniform vec2 tetViewportSize;
 uniform sampler2D tetOpaqueDepth; // window depth of the opaque geometry
 
@@ -42,8 +44,12 @@ void tetPixelRay(vec2 fragCoord, out vec3 rayO, out vec3 rayD, out vec2 rayW)
   vec4 mid = tetInvMVP * vec4(ndc, 0.0, 1.0);
   vec4 near = mid - tetInvMVP[2];
   vec4 far = mid + tetInvMVP[2];
-  rayO = near.xyz / near.w;
-  rayD = far.xyz / far.w - rayO;
+  // O and D from their affine forms (vtkTetVolumeMapper::SetPixelRayUniforms),
+  // not by dividing the float inverse MVP's points: with a near plane far
+  // closer than the far one, that moved rays by 1e-4 of the mesh, enough to
+  // lift a ray grazing a boundary face out of the mesh.
+  rayO = tetRayNear * vec3(1.0, ndc);
+  rayD = tetRayDir * vec3(1.0, ndc);
   rayW = vec2(near.w, far.w);
 }
 
