@@ -380,7 +380,7 @@ def select_scenes(seed, count, meshes_wanted, kinds_wanted, load):
 
 def run(scenes, load, methods=METHODS, save=None, progress=None):
     """Render and compare every scene; returns a list of result dicts (one per scene and
-    method), in the order of the scenes."""
+    method: scene, method, psnr, max, bad_pixels, fails), in the order of the scenes."""
     renderers = Renderers()
     results = []
     # Grouped by mesh and mapper settings, so each window is set up once per group.
