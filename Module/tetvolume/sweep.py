@@ -10,7 +10,7 @@ channel, with ``vtkTetVolumeReference`` (exact, double precision).
 
 Camera kinds (scene I has kind ``KINDS[I % 6]``):
 
-- ``random``: outside the mesh, any direction, 1.3 to 4 radii away;
+- ``random``: any direction, 1.3 to 4 radii from a point near the centre;
 - ``inside``: the eye at a random point of a random tet;
 - ``boundary``: the eye on a random boundary face, exactly as computed in
   double precision (so on the face to rounding) or moved off it by 1e-9 to

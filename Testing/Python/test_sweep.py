@@ -64,7 +64,8 @@ def test_cameras_of_every_kind_sit_where_they_say(loader):
             d = np.array(scene.position) - np.array(scene.focal)
             assert np.count_nonzero(d) == 1
         elif scene.kind == "random":
-            assert np.linalg.norm(eye - mesh.center) > mesh.radius
+            reach = np.linalg.norm(eye - np.array(scene.focal)) / mesh.radius
+            assert 1.3 <= reach <= 4.0
 
 
 @needs_display
