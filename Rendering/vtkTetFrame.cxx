@@ -58,6 +58,22 @@ vtkTetFrame vtkTetFrame::Compute(vtkRenderer* ren, vtkVolume* vol, const double 
 void vtkTetFrame::SetRayUniforms(vtkShaderProgram* program) const
 {
   vtkTetGLUtilities::SetUniformMatrix(program, "tetInvMVP", this->InverseMVP);
+  // The pixel ray's near point and near-to-far vector are affine in NDC
+  // (x, y) (a plane's points share one homogeneous w); evaluated here in
+  // double, since dividing the float inverse MVP's points in the shader moves
+  // rays by 1e-4 of the mesh when the near plane is far closer than the far
+  // one, enough to lift a ray grazing a boundary face out of the mesh.
+  auto point = [&](double x, double y, double z) {
+    const glm::dvec4 p = this->InverseMVP * glm::dvec4(x, y, z, 1.0);
+    return glm::dvec3(p) / p.w;
+  };
+  const glm::dvec3 near0 = point(0, 0, -1), far0 = point(0, 0, 1);
+  const glm::dvec3 nearX = point(1, 0, -1) - near0, nearY = point(0, 1, -1) - near0;
+  const glm::dvec3 dirX = point(1, 0, 1) - far0 - nearX, dirY = point(0, 1, 1) - far0 - nearY;
+  glm::mat3 rayNear(glm::dmat3(near0, nearX, nearY));
+  glm::mat3 rayDir(glm::dmat3(far0 - near0, dirX, dirY));
+  program->SetUniformMatrix3x3("tetRayNear", glm::value_ptr(rayNear));
+  program->SetUniformMatrix3x3("tetRayDir", glm::value_ptr(rayDir));
   const float viewport[2] = { static_cast<float>(this->Width), static_cast<float>(this->Height) };
   program->SetUniform2f("tetViewportSize", viewport);
 }

@@ -37,7 +37,7 @@ public:
   static vtkTetFrame Compute(vtkRenderer* ren, vtkVolume* vol, const double center[3],
     double scale, int width, int height);
 
-  /** tetInvMVP and tetViewportSize: what tetPixelRay() reads. */
+  /** tetInvMVP, tetRayNear, tetRayDir and tetViewportSize: what tetPixelRay() reads. */
   void SetRayUniforms(vtkShaderProgram* program) const;
 
   /** tetLengthMatrix and tetLengthScale: ray parameter to world length. */

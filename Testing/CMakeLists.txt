@@ -23,6 +23,8 @@ set(tetvolume_cxx_tests
   TestGPUCellProjectionLifecycle
   TestGPUCellProjectionProjectedTetrahedra
   TestTetHeadlessRenderWindow
+
+  TestGPUCellProjectionWatertight
   )
 set(tetvolume_test_sources)
 foreach (test IN LISTS tetvolume_cxx_tests)

@@ -1,5 +1,6 @@
 // TetVolume: Plücker side tests of the pixel's ray against mesh edges, for
-// the ray caster's entry and walk passes (after //TET::Common): tetSetRay()
+// the ray caster's entry and walk passes and the cell projection's fragments
+// (after //TET::Common): tetSetRay()
 // first, then tetSide() of two vertices (tetVertex()).  Vertices are
 // projected once onto the plane through the ray's origin perpendicular to
 // it, in an orthonormal frame (rayE1, rayE2, D/|D|); the Plücker side of
