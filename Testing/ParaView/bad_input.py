@@ -13,9 +13,12 @@ import sys
 CASES = {
     # Triangles only: nothing 3D to render (said once per mapper and rank).
     "surface": "the input has no valid 3D cells",
-    # One tet on however many ranks: every rank but one gets an empty piece.
-    "onetet": "",
-    # Hexahedra and wedges: split into tets, rendered.
+    # No cells at all (a threshold that keeps none): every piece empty.
+    # (A mesh of a few cells on 2 ranks crashes ParaView 5.11 itself, in
+    # vtkDIYKdTreeUtilities::GenerateCuts, with its own Volume
+    # representation too, so that case is not here.)
+    "empty": "",
+    # Tets and wedges (post.vtu clipped by a plane): split into tets.
     "mixed": "",
     # An array that is not in the data: renders nothing; ParaView warns
     # that it has no range (no message from the mappers: see the report).
@@ -32,7 +35,7 @@ def main():
     from paraview.simple import (ColorBy, CreateView, Delete, GetColorTransferFunction,
                                  LoadPlugin, MergeBlocks, PointDatatoCellData, Render,
                                  SaveScreenshot, Show, Sphere, Wavelet, Tetrahedralize,
-                                 XMLUnstructuredGridReader, Clip)
+                                 Threshold, XMLUnstructuredGridReader, Clip)
     ap = argparse.ArgumentParser()
     ap.add_argument("--plugin", required=True)
     ap.add_argument("--case", required=True, choices=sorted(CASES))
@@ -46,15 +49,14 @@ def main():
     if args.case == "surface":
         src = MergeBlocks(Input=Sphere())
         array = ("POINTS", "Normals")
-    elif args.case == "onetet":
-        src = Tetrahedralize(Input=Wavelet(WholeExtent=[0, 1, 0, 1, 0, 1]))
-        # 6 tets from one voxel: clip to fewer, all near one corner.
-        src = Clip(Input=src, ClipType="Scalar", Scalars=["POINTS", "RTData"],
-                   Value=0.0, Crinkleclip=1)
+    elif args.case == "empty":
+        src = Threshold(Input=XMLUnstructuredGridReader(FileName=[args.mesh]),
+                        Scalars=["POINTS", "Pressure"], LowerThreshold=1e30,
+                        UpperThreshold=2e30)
+        array = ("POINTS", "Pressure")
     elif args.case == "mixed":
-        src = Wavelet(WholeExtent=[0, 8, 0, 8, 0, 8])
-        src = Clip(Input=src, ClipType="Plane")  # hexahedra, wedges, tets
-        src = MergeBlocks(Input=src)
+        src = Clip(Input=XMLUnstructuredGridReader(FileName=[args.mesh]), ClipType="Plane")
+        array = ("POINTS", "Pressure")
     elif args.case == "noarray":
         src = XMLUnstructuredGridReader(FileName=[args.mesh])
         array = ("POINTS", "NoSuchArray")

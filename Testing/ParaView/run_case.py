@@ -185,6 +185,9 @@ class Case:
                 elif hits > 2 * self.a.ranks:
                     failures.append("%s: %r said %d times (more than once per mapper "
                                     "and rank)" % (name, expected, hits))
+                else:
+                    log("%s: %r said %d times (%d ranks, 2 mappers)"
+                        % (name, expected, hits, self.a.ranks))
             elif " ERR| " in text:
                 failures.append("%s: an error where none was expected" % name)
             if "bad_input: done" not in text:

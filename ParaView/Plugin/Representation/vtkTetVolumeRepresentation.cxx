@@ -8,6 +8,8 @@
 #include "vtkGPUTetraRayCastMapper.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
+#include "vtkVolumeRepresentationPreprocessor.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVLODVolume.h"
 #include "vtkPVRenderView.h"
@@ -96,6 +98,21 @@ int vtkTetVolumeRepresentation::ProcessViewRequest(
   {
     // Exact pieces: see the class comment.
     vtkPVRenderView::SetRedistributionModeToSplitBoundaryCells(inInfo, this);
+    // With no cell on any rank there is nothing to order, and ParaView
+    // 5.11's kd-tree (vtkDIYKdTreeUtilities::GenerateCuts) aborts on an
+    // empty point set; all ranks run this request, so the sum is safe.
+    vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+    if (controller && controller->GetNumberOfProcesses() > 1)
+    {
+      vtkDataSet* piece = vtkDataSet::SafeDownCast(this->Preprocessor->GetOutputDataObject(0));
+      vtkIdType local = piece ? piece->GetNumberOfCells() : 0, total = 0;
+      controller->AllReduce(&local, &total, 1, vtkCommunicator::SUM_OP);
+      if (total == 0)
+      {
+        outInfo->Remove(vtkPVRenderView::NEED_ORDERED_COMPOSITING());
+        vtkPVRenderView::SetOrderedCompositingConfiguration(inInfo, this, 0);
+      }
+    }
   }
   else if (request_type == vtkPVView::REQUEST_RENDER())
   {
