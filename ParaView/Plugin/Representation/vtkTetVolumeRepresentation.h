@@ -17,7 +17,9 @@
  * integrated exactly, and compositing the boxes in order gives the one-rank
  * picture (the default, assigning each cell to one rank, leaves cells
  * sticking out of their box and the order of the pieces along a ray wrong
- * there).  A rank whose piece is empty draws nothing, silently.
+ * there).  A rank whose piece is empty draws nothing, silently; a mesh with
+ * no cell on any rank asks for no ordered compositing (ParaView 5.11's
+ * kd-tree aborts on it).
  */
 #ifndef vtkTetVolumeRepresentation_h
 #define vtkTetVolumeRepresentation_h
