@@ -22,4 +22,7 @@ view.CameraPosition = [40.0, 22.0, 32.0]
 view.CameraFocalPoint = [0.0, 0.0, 2.4]
 view.CameraViewUp = [0.0, 0.0, 1.0]
 SetActiveSource(reader)
+view.ResetCamera()
 Render(view)
+if os.environ.get("TETVOLUME_GUI_VIEW_PNG"):
+    SaveScreenshot(os.environ["TETVOLUME_GUI_VIEW_PNG"], view, ImageResolution=[400, 300])

@@ -182,11 +182,14 @@ class Case:
                 hits = text.count(expected)
                 if hits == 0:
                     failures.append("%s: no message %r" % (name, expected))
-                elif hits > 2 * self.a.ranks:
-                    failures.append("%s: %r said %d times (more than once per mapper "
-                                    "and rank)" % (name, expected, hits))
+                # Once per mapper, rank and new input: the script's data
+                # reach the mappers twice (Show, then ColorBy re-executes
+                # the representation), each mapper renders 3 frames + 1.
+                elif hits > 2 * 2 * self.a.ranks:
+                    failures.append("%s: %r said %d times (more than once per mapper, "
+                                    "rank and input)" % (name, expected, hits))
                 else:
-                    log("%s: %r said %d times (%d ranks, 2 mappers)"
+                    log("%s: %r said %d times (%d ranks, 2 mappers, 2 inputs)"
                         % (name, expected, hits, self.a.ranks))
             elif " ERR| " in text:
                 failures.append("%s: an error where none was expected" % name)
