@@ -34,7 +34,7 @@ endforeach ()
 create_test_sourcelist(tetvolume_driver_sources TetVolumeCxxTests.cxx ${tetvolume_test_sources})
 list(TRANSFORM tetvolume_driver_sources REPLACE "^(Test[^/]*\\.cxx)$" "Cxx/\\1")
 add_executable(TetVolumeCxxTests ${tetvolume_driver_sources} Cxx/TetVolumeTestUtilities.cxx
-  Cxx/TetVolumeBadInputCases.cxx Cxx/TetVolumeLifecycleCases.cxx)
+  Cxx/TetVolumeBadInputCases.cxx Cxx/TetVolumeLifecycleCases.cxx Cxx/TetVolumeWatertightBox.cxx)
 target_include_directories(TetVolumeCxxTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Cxx")
 target_link_libraries(TetVolumeCxxTests PRIVATE
   TetVolume::RenderingTetVolume glm::glm
