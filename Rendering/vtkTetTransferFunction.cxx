@@ -109,12 +109,18 @@ bool vtkTetTransferFunction::Update(vtkVolumeProperty* property, int convention)
 
   if (s.size() > 1 && (!IsLinearColor(color) || !IsLinearOpacity(opacity)))
   {
+    // Fewer samples per interval where the nodes would not fit otherwise:
+    // ParaView's matplotlib presets have 256 nodes in Lab or Diverging space,
+    // and between nodes that close the curve is nearly a line already.
+    const size_t intervals = s.size() - 1;
+    const int samples = static_cast<int>(std::min<size_t>(
+      CurvedSamplesPerInterval, std::max<size_t>(1, (MaximumNodes - 1) / intervals)));
     std::vector<double> fine;
     for (size_t i = 0; i + 1 < s.size(); ++i)
     {
-      for (int k = 0; k < CurvedSamplesPerInterval; ++k)
+      for (int k = 0; k < samples; ++k)
       {
-        fine.push_back(s[i] + (s[i + 1] - s[i]) * k / CurvedSamplesPerInterval);
+        fine.push_back(s[i] + (s[i + 1] - s[i]) * k / samples);
       }
     }
     fine.push_back(s.back());

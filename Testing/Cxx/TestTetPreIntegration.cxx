@@ -162,5 +162,29 @@ int TestTetPreIntegration(int argc, char* argv[])
         property->GetScalarOpacityUnitDistance(), rng, "random");
     }
   }
+  // A colour map of 256 nodes in Lab space, as ParaView's matplotlib
+  // presets (Viridis and its kin) are: it used to need 32 x 255 nodes and
+  // was refused as too many.
+  {
+    vtkNew<vtkColorTransferFunction> color;
+    color->SetColorSpaceToLab();
+    for (int i = 0; i < 256; ++i)
+    {
+      const double t = i / 255.0;
+      color->AddRGBPoint(10.0 * t, 0.27 + 0.7 * t * t, 0.9 * std::sin(3.0 * t) * 0.8 + 0.05,
+        0.33 + 0.3 * std::cos(5.0 * t) * (1.0 - t));
+    }
+    vtkNew<vtkPiecewiseFunction> opacity;
+    opacity->AddPoint(0.0, 0.0);
+    opacity->AddPoint(10.0, 0.8);
+    vtkNew<vtkVolumeProperty> property;
+    property->SetColor(color);
+    property->SetScalarOpacity(opacity);
+    property->SetScalarOpacityUnitDistance(1.0);
+    for (int convention = 0; convention < 2; ++convention)
+    {
+      failures += CheckProperty(property, convention, 0, 10, 1.0, rng, "256 Lab nodes");
+    }
+  }
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;
 }
