@@ -44,7 +44,8 @@ vtkSmartPointer<vtkVolumeProperty> RandomProperty(vtkMinimalStandardRandomSequen
 }
 
 int CheckProperty(vtkVolumeProperty* property, int convention, double smin, double smax,
-  double typicalLength, vtkMinimalStandardRandomSequence* rng, const char* name)
+  double typicalLength, vtkMinimalStandardRandomSequence* rng, const char* name,
+  int segments = 4000)
 {
   vtkNew<vtkTetTransferFunction> tf;
   if (!tf->Update(property, convention))
@@ -53,7 +54,6 @@ int CheckProperty(vtkVolumeProperty* property, int convention, double smin, doub
     return 1;
   }
   double worstColor = 0.0, worstOpacity = 0.0;
-  const int segments = 4000;
   for (int i = 0; i < segments; ++i)
   {
     // Scalars beyond the range too (clamped), lengths from tiny to thick.
@@ -183,7 +183,8 @@ int TestTetPreIntegration(int argc, char* argv[])
     property->SetScalarOpacityUnitDistance(1.0);
     for (int convention = 0; convention < 2; ++convention)
     {
-      failures += CheckProperty(property, convention, 0, 10, 1.0, rng, "256 Lab nodes");
+      // Fewer segments: each crosses thousands of nodes.
+      failures += CheckProperty(property, convention, 0, 10, 1.0, rng, "256 Lab nodes", 400);
     }
   }
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;
