@@ -60,6 +60,7 @@ set(private_classes
   vtkTetGLUtilities
   vtkTetHeadlessWindowFactory
   vtkTetKdTree
+  vtkTetPointLocator
   vtkTetRayCastEntryMask
   vtkTetScalarMerge
   vtkTetSegmentIntegral

@@ -6,12 +6,15 @@
 #include "vtkCellType.h"
 #include "vtkCommand.h"
 #include "vtkDataSet.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkDataSetTriangleFilter.h"
 #include "vtkIdList.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkTetKdTree.h"
+#include "vtkTetPointLocator.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <glm/glm.hpp>
@@ -193,6 +196,7 @@ bool vtkTetMesh::Build(vtkDataSet* input)
 {
   this->LastError.clear();
   this->NumberOfInputCells = this->NumberOfSplitCells = this->NumberOfIgnoredCells = 0;
+  this->NumberOfGhostTets = 0;
   this->NumberOfDegenerateTets = this->NumberOfInvalidTets = this->NumberOfInvertedTets = 0;
   this->NumberOfNonManifoldFaces = this->NumberOfMergedPoints = 0;
   this->Points.clear();
@@ -218,6 +222,35 @@ bool vtkTetMesh::Build(vtkDataSet* input)
   }
   this->NumberOfInputCells = input->GetNumberOfCells();
 
+  if (!this->PrepareGrid(input))
+  {
+    return false;
+  }
+  vtkUnstructuredGrid* grid = this->PreparedGrid;
+  if (grid->GetNumberOfPoints() == 0 || grid->GetNumberOfCells() == 0)
+  {
+    return this->Fail("the input has no 3D cells");
+  }
+  this->ReadPoints();
+  this->ReportProgress(0.5);
+  this->GatherTets();
+  if (this->Tets.empty())
+  {
+    return this->Fail("the input has no tetrahedra of non-zero volume");
+  }
+
+  this->ReportProgress(0.7);
+  this->BuildAdjacency();
+  this->ReportProgress(0.9);
+  this->FindHullFaces();
+  this->ReportProgress(1.0);
+  this->Modified();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkTetMesh::PrepareGrid(vtkDataSet* input)
+{
   // Use a tets-only unstructured grid as it is; split anything else.  Cells
   // of an unstructured grid are checked first (point ids in range, the
   // right count for their type), since VTK's filters trust them blindly.
@@ -306,13 +339,14 @@ bool vtkTetMesh::Build(vtkDataSet* input)
     split->Update();
     this->PreparedGrid = split->GetOutput();
   }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkTetMesh::ReadPoints()
+{
   vtkUnstructuredGrid* grid = this->PreparedGrid;
   const vtkIdType numPoints = grid->GetNumberOfPoints();
-  if (numPoints == 0 || grid->GetNumberOfCells() == 0)
-  {
-    return this->Fail("the input has no 3D cells");
-  }
-
   this->Points.resize(3 * numPoints);
   for (vtkIdType p = 0; p < numPoints; ++p)
   {
@@ -355,7 +389,13 @@ bool vtkTetMesh::Build(vtkDataSet* input)
     }
   }
 
-  this->ReportProgress(0.5);
+}
+
+//------------------------------------------------------------------------------
+void vtkTetMesh::GatherTets()
+{
+  vtkUnstructuredGrid* grid = this->PreparedGrid;
+  const vtkIdType numPoints = grid->GetNumberOfPoints();
   // Tets: validate, orient, drop degenerate ones.
   const vtkIdType numCells = grid->GetNumberOfCells();
   this->Tets.clear();
@@ -369,11 +409,22 @@ bool vtkTetMesh::Build(vtkDataSet* input)
   }
   vtkCellArray* cells = grid->GetCells();
   vtkNew<vtkIdList> ids;
+  // Ghost cells (a distributed mesh's copies of its neighbours' cells, or
+  // blanked ones) belong to another piece or to none: counting them would
+  // integrate them twice where pieces are composited.
+  vtkUnsignedCharArray* ghosts = grid->GetCellGhostArray();
+  const unsigned char ghostMask =
+    vtkDataSetAttributes::DUPLICATECELL | vtkDataSetAttributes::HIDDENCELL;
   for (vtkIdType c = 0; c < numCells; ++c)
   {
     if (grid->GetCellType(c) != VTK_TETRA)
     {
       ++this->NumberOfIgnoredCells;
+      continue;
+    }
+    if (ghosts && (ghosts->GetValue(c) & ghostMask))
+    {
+      ++this->NumberOfGhostTets;
       continue;
     }
     cells->GetCellAtId(c, ids);
@@ -429,18 +480,6 @@ bool vtkTetMesh::Build(vtkDataSet* input)
     this->Tets.push_back(tet);
     this->TetCells.push_back(c);
   }
-  if (this->Tets.empty())
-  {
-    return this->Fail("the input has no tetrahedra of non-zero volume");
-  }
-
-  this->ReportProgress(0.7);
-  this->BuildAdjacency();
-  this->ReportProgress(0.9);
-  this->FindHullFaces();
-  this->ReportProgress(1.0);
-  this->Modified();
-  return true;
 }
 
 //------------------------------------------------------------------------------
@@ -592,157 +631,15 @@ void vtkTetMesh::FindHullFaces()
 }
 
 //------------------------------------------------------------------------------
-bool vtkTetMesh::TetContains(vtkIdType t, const double p[3], double tolerance) const
-{
-  const auto& tet = this->Tets[t];
-  glm::dvec3 v[4];
-  for (int k = 0; k < 4; ++k)
-  {
-    v[k] = PointOf(this->Points, tet[k]);
-  }
-  const glm::dvec3 q(p[0], p[1], p[2]);
-  const double det = glm::dot(v[1] - v[0], glm::cross(v[2] - v[0], v[3] - v[0]));
-  if (!(det > 0.0))
-  {
-    return false;
-  }
-  // Barycentric coordinates as signed sub-volumes.
-  const double b1 = glm::dot(q - v[0], glm::cross(v[2] - v[0], v[3] - v[0])) / det;
-  const double b2 = glm::dot(v[1] - v[0], glm::cross(q - v[0], v[3] - v[0])) / det;
-  const double b3 = glm::dot(v[1] - v[0], glm::cross(v[2] - v[0], q - v[0])) / det;
-  const double b0 = 1.0 - b1 - b2 - b3;
-  return b0 >= -tolerance && b1 >= -tolerance && b2 >= -tolerance && b3 >= -tolerance;
-}
-
-//------------------------------------------------------------------------------
-vtkIdType vtkTetMesh::NudgeOffBoundary(
-  const double p[3], double margin, double moved[3]) const
-{
-  const glm::dvec3 q(p[0], p[1], p[2]);
-  moved[0] = p[0];
-  moved[1] = p[1];
-  moved[2] = p[2];
-  for (int i = 0; i < 3; ++i)
-  {
-    if (!(q[i] >= this->Bounds[2 * i] - margin && q[i] <= this->Bounds[2 * i + 1] + margin))
-    {
-      return -1;
-    }
-  }
-  auto point = [this](int id) { return PointOf(this->Points, id); };
-  // The boundary faces within margin of p (point-triangle distance), by
-  // their planes: inward unit normal and signed distance of p (+ inside).
-  std::vector<std::pair<glm::dvec3, double>> near;
-  glm::dvec3 sum(0.0);
-  for (const int code : this->BoundaryFaces)
-  {
-    const std::array<int, 3> f = this->GetFaceVertices(code / 4, code % 4);
-    const glm::dvec3 a = point(f[0]), b = point(f[1]), c = point(f[2]);
-    if (glm::any(glm::lessThan(q, glm::min(a, glm::min(b, c)) - margin)) ||
-      glm::any(glm::greaterThan(q, glm::max(a, glm::max(b, c)) + margin)))
-    {
-      continue;
-    }
-    const glm::dvec3 outward = glm::cross(b - a, c - a); // counter-clockwise from outside
-    const double length = glm::length(outward);
-    if (!(length > 0.0))
-    {
-      continue;
-    }
-    const glm::dvec3 n = -outward / length;
-    const double plane = glm::dot(q - a, n);
-    double d = std::abs(plane);
-    const glm::dvec3 e[3] = { b - a, c - b, a - c };
-    const glm::dvec3 o[3] = { a, b, c };
-    bool inside = true;
-    for (int k = 0; k < 3; ++k)
-    {
-      inside = inside && glm::dot(glm::cross(e[k], q - o[k]), outward) >= 0.0;
-    }
-    if (!inside)
-    {
-      d = std::numeric_limits<double>::max();
-      for (int k = 0; k < 3; ++k)
-      {
-        const double u = glm::clamp(glm::dot(q - o[k], e[k]) / glm::dot(e[k], e[k]), 0.0, 1.0);
-        d = std::min(d, glm::length(q - (o[k] + u * e[k])));
-      }
-    }
-    if (d <= margin)
-    {
-      near.emplace_back(n, plane);
-      sum += n;
-    }
-  }
-  if (near.empty())
-  {
-    return -1;
-  }
-  // Inward, along the mean of those faces' normals, until p is margin from
-  // each of their planes it moves away from (at most 16 margin).
-  const double sumLength = glm::length(sum);
-  const glm::dvec3 u = sumLength > 1e-6 ? sum / sumLength : near.front().first;
-  double step = 0.0;
-  for (const auto& face : near)
-  {
-    const double rate = glm::dot(u, face.first);
-    if (rate > 1e-3)
-    {
-      step = std::max(step, (margin - face.second) / rate);
-    }
-  }
-  const glm::dvec3 m = q + glm::clamp(step, 0.0, 16.0 * margin) * u;
-  const double candidate[3] = { m.x, m.y, m.z };
-  const vtkIdType t = this->FindTet(candidate);
-  if (t >= 0)
-  {
-    moved[0] = m.x;
-    moved[1] = m.y;
-    moved[2] = m.z;
-  }
-  return t; // -1: through a sliver of mesh thinner than that
-}
-
-//------------------------------------------------------------------------------
 vtkIdType vtkTetMesh::FindTet(const double p[3], vtkIdType hint) const
 {
-  const vtkIdType n = this->GetNumberOfTets();
-  if (n == 0)
-  {
-    return -1;
-  }
-  for (int i = 0; i < 3; ++i)
-  {
-    const double pad = 1e-9 * (this->Bounds[2 * i + 1] - this->Bounds[2 * i]);
-    if (p[i] < this->Bounds[2 * i] - pad || p[i] > this->Bounds[2 * i + 1] + pad)
-    {
-      return -1;
-    }
-  }
-  const double tolerance = 1e-9;
-  if (hint >= 0 && hint < n)
-  {
-    if (this->TetContains(hint, p, tolerance))
-    {
-      return hint;
-    }
-    for (int f = 0; f < 4; ++f)
-    {
-      const int nb = this->Neighbors[hint][f];
-      if (nb >= 0 && this->TetContains(nb, p, tolerance))
-      {
-        return nb;
-      }
-    }
-  }
-  for (vtkIdType t = 0; t < n; ++t)
-  {
-    if (this->TetContains(t, p, tolerance))
-    {
-      return t;
-    }
-  }
-  return -1;
+  return vtkTetPointLocator(*this).FindTet(p, hint);
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkTetMesh::NudgeOffBoundary(const double p[3], double margin, double moved[3]) const
+{
+  return vtkTetPointLocator(*this).NudgeOffBoundary(p, margin, moved);
 }
 
 //------------------------------------------------------------------------------
@@ -757,6 +654,7 @@ void vtkTetMesh::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "HullFaces: " << this->NumberOfHullFaces << "\n";
   os << indent << "SplitCells: " << this->NumberOfSplitCells << "\n";
   os << indent << "IgnoredCells: " << this->NumberOfIgnoredCells << "\n";
+  os << indent << "GhostTets: " << this->NumberOfGhostTets << "\n";
   os << indent << "DegenerateTets: " << this->NumberOfDegenerateTets << "\n";
   os << indent << "InvalidTets: " << this->NumberOfInvalidTets << "\n";
   os << indent << "InvertedTets: " << this->NumberOfInvertedTets << "\n";

@@ -133,6 +133,8 @@ public:
   vtkIdType GetNumberOfInputCells() const { return this->NumberOfInputCells; }
   vtkIdType GetNumberOfSplitCells() const { return this->NumberOfSplitCells; }
   vtkIdType GetNumberOfIgnoredCells() const { return this->NumberOfIgnoredCells; }
+  /** Tets skipped as ghosts (vtkGhostType DUPLICATECELL or HIDDENCELL). */
+  vtkIdType GetNumberOfGhostTets() const { return this->NumberOfGhostTets; }
   vtkIdType GetNumberOfDegenerateTets() const { return this->NumberOfDegenerateTets; }
   /** Cells dropped as invalid: point ids out of range, wrong id counts, NaN/Inf points. */
   vtkIdType GetNumberOfInvalidTets() const { return this->NumberOfInvalidTets; }
@@ -175,9 +177,12 @@ protected:
   bool Fail(const std::string& message);
   void ReportProgress(double fraction);
   void ForwardProgress(vtkAlgorithm* filter);
+  // Build's stages, in order.
+  bool PrepareGrid(vtkDataSet* input); // PreparedGrid: valid volume cells, split into tets
+  void ReadPoints();                   // Points, and PointMap (duplicates merged)
+  void GatherTets();                   // Tets: oriented, degenerate and ghost ones dropped
   void BuildAdjacency();
   void FindHullFaces();
-  bool TetContains(vtkIdType t, const double p[3], double tolerance) const;
 
   bool MergeDuplicatePoints = false;
   bool DropDegenerateTets = true;
@@ -196,6 +201,7 @@ protected:
   vtkIdType NumberOfInputCells = 0;
   vtkIdType NumberOfSplitCells = 0;
   vtkIdType NumberOfIgnoredCells = 0;
+  vtkIdType NumberOfGhostTets = 0;
   vtkIdType NumberOfDegenerateTets = 0;
   vtkIdType NumberOfInvalidTets = 0;
   vtkIdType NumberOfInvertedTets = 0;

@@ -7,6 +7,7 @@
 #include "vtkCellType.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkDataSetTriangleFilter.h"
 #include "vtkDiscretizableColorTransferFunction.h"
 #include "vtkFloatArray.h"
@@ -1329,9 +1330,13 @@ int vtkTetVolumeReference::Render()
     return 0;
   }
   vtkIdType numInputTets = 0;
+  // Ghost cells belong to another piece or to none (as in vtkTetMesh).
+  vtkUnsignedCharArray* ghosts = grid->GetCellGhostArray();
+  const unsigned char ghostMask =
+    vtkDataSetAttributes::DUPLICATECELL | vtkDataSetAttributes::HIDDENCELL;
   for (vtkIdType c = 0; c < numCells; ++c)
   {
-    if (grid->GetCellType(c) != VTK_TETRA)
+    if (grid->GetCellType(c) != VTK_TETRA || (ghosts && (ghosts->GetValue(c) & ghostMask)))
     {
       continue;
     }

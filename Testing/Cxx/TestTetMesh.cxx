@@ -2,12 +2,15 @@
 // symmetry, degenerate/inverted/non-manifold/non-tet handling.
 #include "TetVolumeTestUtilities.h"
 
+#include "vtkCellData.h"
 #include "vtkCellType.h"
 #include "vtkDataSet.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkHexahedron.h"
 #include "vtkNew.h"
 #include "vtkPoints.h"
 #include "vtkTetMesh.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
 #include <glm/glm.hpp>
@@ -253,6 +256,29 @@ int TestTetMesh(int argc, char* argv[])
     CheckEqual<vtkIdType>(mesh->GetNumberOfBoundaryFaces(), 28, "L of cubes boundary");
     CheckEqual<vtkIdType>(mesh->GetNumberOfHullFaces(), 24, "L of cubes hull faces");
     CheckStructure(mesh, "L of cubes");
+
+    // Ghost tets (a distributed piece's copies of its neighbour's cells)
+    // are not part of the piece: the third cube's 6 marked DUPLICATECELL,
+    // one of the first cube's HIDDENCELL, leave 11 tets.
+    {
+      vtkNew<vtkUnstructuredGrid> ghosted;
+      ghosted->DeepCopy(grid);
+      vtkNew<vtkUnsignedCharArray> ghost;
+      ghost->SetName(vtkDataSetAttributes::GhostArrayName());
+      ghost->SetNumberOfValues(ghosted->GetNumberOfCells());
+      ghost->FillValue(0);
+      for (vtkIdType c = 12; c < 18; ++c)
+      {
+        ghost->SetValue(c, vtkDataSetAttributes::DUPLICATECELL);
+      }
+      ghost->SetValue(0, vtkDataSetAttributes::HIDDENCELL);
+      ghosted->GetCellData()->AddArray(ghost);
+      vtkNew<vtkTetMesh> piece;
+      Check(piece->Build(ghosted), "ghosts build");
+      CheckEqual<vtkIdType>(piece->GetNumberOfTets(), 11, "ghosts: tets kept");
+      CheckEqual<vtkIdType>(piece->GetNumberOfGhostTets(), 7, "ghosts: tets skipped");
+      CheckStructure(piece, "ghosts");
+    }
 
     // Points within a margin of the boundary move off it, inward.
     const double margin = 1e-3;

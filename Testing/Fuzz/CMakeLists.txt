@@ -14,6 +14,7 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/vtkRenderingTetVolumeModule.h"
   "#ifndef vtkRenderingTetVolumeModule_h\n#define vtkRenderingTetVolumeModule_h\n"
   "#define VTKRENDERINGTETVOLUME_EXPORT\n#endif\n")
 add_executable(FuzzTetMesh FuzzTetMesh.cxx "${src}/vtkTetMesh.cxx" "${src}/vtkTetKdTree.cxx"
+  "${src}/vtkTetPointLocator.cxx"
   "${src}/vtkMPVONCVisibilitySort.cxx")
 target_include_directories(FuzzTetMesh PRIVATE "${CMAKE_CURRENT_BINARY_DIR}" "${src}")
 target_compile_options(FuzzTetMesh PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined
