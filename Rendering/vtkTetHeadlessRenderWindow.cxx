@@ -684,10 +684,12 @@ int vtkTetHeadlessRenderWindow::IsDirect()
   return this->Impl->Active ? 1 : 0;
 }
 
+#if VTK_MAJOR_VERSION == 9 && VTK_MINOR_VERSION < 2
 bool vtkTetHeadlessRenderWindow::IsDrawable()
 {
   return this->Impl->Active != 0;
 }
+#endif
 
 void* vtkTetHeadlessRenderWindow::GetGenericContext()
 {

@@ -27,6 +27,7 @@
 #define vtkTetHeadlessRenderWindow_h
 
 #include "vtkGenericOpenGLRenderWindow.h"
+#include "vtkVersionMacros.h" // For VTK_MINOR_VERSION
 #include "vtkRenderingTetVolumeModule.h" // For export macro
 
 #include <memory> // For std::unique_ptr
@@ -79,7 +80,9 @@ public:
   bool IsCurrent() override;
   int SupportsOpenGL() override;
   int IsDirect() override;
+#if VTK_MAJOR_VERSION == 9 && VTK_MINOR_VERSION < 2 // gone from vtkRenderWindow in 9.2
   bool IsDrawable() override;
+#endif
   void* GetGenericContext() override;
   void* GetGenericDisplayId() override;
 
