@@ -7,7 +7,7 @@ python make_meshes.py DATA_DIR OUT_DIR
 import os
 import sys
 
-from tetvolume import bench
+from tetvolume.bench import scenes
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridWriter
 
 
@@ -18,7 +18,7 @@ def main():
         path = os.path.join(out, name + ".vtu")
         if os.path.exists(path):
             continue
-        data = bench.load_dataset(data_dir, name)
+        data = scenes.load_dataset(data_dir, name)
         writer = vtkXMLUnstructuredGridWriter()
         writer.SetInputData(data)
         writer.SetDataModeToAppended()

@@ -2,7 +2,7 @@
 and the exact reference (our VTK 9.1 build): no VTK imports here.
 
 The transfer function and the cameras are the module's test scenes
-(Module/tetvolume/bench.py, TetVolumeTestUtilities.cxx), in absolute values
+(Module/tetvolume/bench/scenes.py, TetVolumeTestUtilities.cxx), in absolute values
 computed from the mesh's bounds and scalar range.
 """
 import math
