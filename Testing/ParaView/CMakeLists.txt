@@ -14,12 +14,10 @@ endfunction ()
 
 # 1 rank: LOX post, four cameras (oblique, parallel, close-up with the near
 # plane in the mesh, eye deep inside), against the exact reference and the
-# reviewed baselines (2/255).  Against the reference the cell projection has
-# the module's documented bound of 4/255 (README "Accuracy": pixel centres
-# within the rasterizer's snapping of a projected edge); the ray caster 2.
+# reviewed baselines, both mappers within 2/255 (the cell projection is
+# watertight: README "Accuracy").
 tetvolume_paraview_test("Serial.LOX.raycast" 900 serial --mesh lox --mapper raycast)
-tetvolume_paraview_test("Serial.LOX.cellproj" 900 serial --mesh lox --mapper cellproj
-  --reference-tolerance 4)
+tetvolume_paraview_test("Serial.LOX.cellproj" 900 serial --mesh lox --mapper cellproj)
 # 2 ranks against 1 rank, every pixel: LOX post with both mappers and all
 # four cameras; Blunt Fin with both mappers, oblique and close-up.
 foreach (mapper raycast cellproj)
