@@ -27,7 +27,6 @@ further off.  The reference's cost grows with the pixels each tet covers,
 so scenes with the eye inside LOX post or Blunt Fin take a few seconds.
 """
 
-import math
 import sys
 import time
 
@@ -356,11 +355,13 @@ def render_reference(mesh, scene):
 
 
 def compare(image, reference):
-    """(PSNR in dB over RGB with peak 255, largest channel error 0..255, pixels off by > 4/255)."""
+    """(PSNR in dB over RGB, as images.compare gives it; largest channel error 0..255;
+    pixels off by > 4/255)."""
+    from .images import compare as compare_images
+
+    c = compare_images(image, reference)
     d = np.abs(image.astype(np.float64) - reference.astype(np.float64))
-    mse = float(np.mean(d * d))
-    psnr = math.inf if mse == 0.0 else 10.0 * math.log10(255.0 * 255.0 / mse)
-    return psnr, float(d.max()), int(np.count_nonzero(d.max(axis=2) > 4.0))
+    return c.psnr, float(d.max()), int(np.count_nonzero(d.max(axis=2) > 4.0))
 
 
 # ---------------------------------------------------------------------------
