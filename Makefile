@@ -6,6 +6,9 @@ VENV      := .venv
 PY        := $(CURDIR)/$(VENV)/bin/python
 XVFB      := xvfb-run -a -s '-screen 0 1280x1024x24 -noreset'
 export MESA_SHADER_CACHE_DIR := $(CURDIR)/$(BUILD)/mesa-shader-cache
+# ccache, where installed, speeds up rebuilds in several work trees.
+LAUNCHER := $(if $(shell command -v ccache),-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+export CCACHE_BASEDIR := $(CURDIR)
 export MPLCONFIGDIR          := $(CURDIR)/$(BUILD)/mplconfig
 
 .PHONY: all setup configure build demo test bench test-sanitize fuzz clean paraview test-paraview
@@ -18,7 +21,7 @@ setup:
 configure: setup
 	@mkdir -p $(BUILD) $(MESA_SHADER_CACHE_DIR) $(MPLCONFIGDIR)
 	@test -f $(BUILD)/build.ninja || cmake -S . -B $(BUILD) -G Ninja \
-	  -DCMAKE_BUILD_TYPE=Release \
+	  -DCMAKE_BUILD_TYPE=Release $(LAUNCHER) \
 	  -DPython3_EXECUTABLE=/usr/bin/python3 \
 	  -DTETVOLUME_PYTHON_EXECUTABLE=$(PY) \
 	  -DCMAKE_INSTALL_PREFIX=$(CURDIR)/$(BUILD)/install
@@ -47,7 +50,7 @@ PV_BUILD := build-paraview
 paraview: build
 	@bash scripts/setup-paraview.sh $(PV_BUILD)
 	@test -f $(PV_BUILD)/build/build.ninja || $(PV_BUILD)/pv-run cmake -S ParaView \
-	  -B $(PV_BUILD)/build -G Ninja -DCMAKE_BUILD_TYPE=Release \
+	  -B $(PV_BUILD)/build -G Ninja -DCMAKE_BUILD_TYPE=Release $(LAUNCHER) \
 	  -DPython3_EXECUTABLE=/usr/bin/python3 -DTETVOLUME_TEST_PYTHON=$(PY) \
 	  -DTETVOLUME_DATA_DIR=$(CURDIR)/Data
 	@$(PV_BUILD)/pv-run cmake --build $(PV_BUILD)/build -j $(JOBS)
