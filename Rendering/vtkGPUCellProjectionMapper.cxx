@@ -13,6 +13,7 @@
 #include "vtkOpenGLState.h"
 #include "vtkOpenGLVertexArrayObject.h"
 #include "vtkRenderer.h"
+#include "vtkSMPTools.h"
 #include "vtkShaderProgram.h"
 #include "vtkTetBufferTexture.h"
 #include "vtkTetCompositePass.h"
@@ -39,6 +40,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <string>
 
@@ -96,6 +98,7 @@ public:
   // What the uploaded order came from, to skip uploading the same again.
   vtkVisibilitySort* OrderSort = nullptr;
   vtkIdType OrderVersion = 0;
+  vtkIdType OrderDrawn = 0; // DrawableGeneration of a filtered order, 0: unfiltered
   size_t OrderSize = 0;
   int OrderFront = -1;
   int OrderBack = -1;
@@ -306,6 +309,133 @@ const std::vector<int>* vtkGPUCellProjectionMapper::SortTets(
 }
 
 //------------------------------------------------------------------------------
+vtkIdType vtkGPUCellProjectionMapper::UpdateDrawable()
+{
+  const vtkIdType numTets = this->Mesh->GetNumberOfTets();
+  const vtkMTimeType scalarsTime = this->ScalarsUploadTime.GetMTime();
+  const vtkMTimeType functionTime = this->TransferFunction->GetMTime();
+  if (this->DrawableMesh == this->Mesh && this->DrawableMeshTime == this->Mesh->GetMTime() &&
+    this->DrawableScalarsTime == scalarsTime && this->DrawableFunctionTime == functionTime &&
+    static_cast<vtkIdType>(this->Drawable.size()) == numTets)
+  {
+    return this->DrawableCount;
+  }
+  this->DrawableMesh = this->Mesh;
+  this->DrawableMeshTime = this->Mesh->GetMTime();
+  this->DrawableScalarsTime = scalarsTime;
+  this->DrawableFunctionTime = functionTime;
+
+  // The runs of TF intervals with any attenuation, as the GPU's floats have
+  // them: the shader integrates a piece in interval j only for scalars in
+  // [lo_j, hi_j], and one whose attenuation and slope are both 0 there adds
+  // exactly 0 (transmission exp(0) = 1, emission cu - cv + (cv - cu) * 1).
+  const std::vector<float>& packed = this->TransferFunction->GetPackedIntervals();
+  std::vector<float> runLo;
+  std::vector<float> runHi;
+  for (size_t j = 0; 12 * j + 3 < packed.size(); ++j)
+  {
+    const float* a = &packed[12 * j];
+    if (a[2] == 0.0f && a[3] == 0.0f)
+    {
+      continue;
+    }
+    if (!runHi.empty() && runHi.back() >= a[0])
+    {
+      runHi.back() = std::max(runHi.back(), a[1]);
+      continue;
+    }
+    runLo.push_back(a[0]);
+    runHi.push_back(a[1]);
+  }
+
+  const std::vector<std::array<int, 4>>& tets = this->Mesh->GetTets();
+  const std::vector<float>& scalars = this->ScalarValues;
+  const bool cellScalars = this->CellScalars;
+  // The order is filtered and uploaded again only if the set changed.
+  std::vector<unsigned char> previous;
+  previous.swap(this->Drawable);
+  this->Drawable.assign(static_cast<size_t>(numTets), 0);
+  unsigned char* drawable = this->Drawable.data();
+  const size_t runs = runLo.size();
+  if (runs > 0 &&
+    scalars.size() >= static_cast<size_t>(cellScalars ? numTets : this->Mesh->GetNumberOfPoints()))
+  {
+    vtkSMPTools::For(0, numTets, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType t = begin; t < end; ++t)
+      {
+        float lo;
+        float hi;
+        if (cellScalars)
+        {
+          lo = hi = scalars[static_cast<size_t>(t)];
+        }
+        else
+        {
+          const std::array<int, 4>& v = tets[static_cast<size_t>(t)];
+          const float s0 = scalars[v[0]], s1 = scalars[v[1]], s2 = scalars[v[2]],
+                      s3 = scalars[v[3]];
+          lo = std::min(std::min(s0, s1), std::min(s2, s3));
+          hi = std::max(std::max(s0, s1), std::max(s2, s3));
+          // A NaN or infinite scalar makes the tet transparent on the GPU.
+          if (!std::isfinite(s0 + s1 + s2 + s3))
+          {
+            continue;
+          }
+        }
+        if (!std::isfinite(lo))
+        {
+          continue;
+        }
+        // The first run that does not end below lo: drawn if it starts by hi.
+        const size_t r =
+          static_cast<size_t>(std::lower_bound(runHi.begin(), runHi.end(), lo) - runHi.begin());
+        drawable[t] = r < runs && runLo[r] <= hi ? 1 : 0;
+      }
+    });
+  }
+  this->DrawableCount = 0;
+  for (unsigned char d : this->Drawable)
+  {
+    this->DrawableCount += d;
+  }
+  if (previous != this->Drawable)
+  {
+    ++this->DrawableGeneration;
+  }
+  return this->DrawableCount;
+}
+
+//------------------------------------------------------------------------------
+const std::vector<int>* vtkGPUCellProjectionMapper::DrawnTets(
+  const std::vector<int>* order, vtkIdType version)
+{
+  const bool mip = this->BlendMode == vtkUnstructuredGridVolumeMapper::MAXIMUM_INTENSITY_BLEND;
+  if (mip || this->UpdateDrawable() == this->Mesh->GetNumberOfTets())
+  {
+    return order;
+  }
+  if (version != 0 && order == this->DrawnSource && version == this->DrawnSourceVersion &&
+    this->DrawnGeneration == this->DrawableGeneration)
+  {
+    return &this->DrawnOrder;
+  }
+  this->DrawnOrder.clear();
+  this->DrawnOrder.reserve(static_cast<size_t>(this->DrawableCount));
+  const unsigned char* drawable = this->Drawable.data();
+  for (int tet : *order)
+  {
+    if (drawable[tet])
+    {
+      this->DrawnOrder.push_back(tet);
+    }
+  }
+  this->DrawnSource = order;
+  this->DrawnSourceVersion = version;
+  this->DrawnGeneration = this->DrawableGeneration;
+  return &this->DrawnOrder;
+}
+
+//------------------------------------------------------------------------------
 void vtkGPUCellProjectionMapper::RenderVolume(
   vtkRenderer* ren, vtkVolume* vol, vtkOpenGLRenderWindow* context)
 {
@@ -338,19 +468,21 @@ void vtkGPUCellProjectionMapper::RenderVolume(
 
   // The order: the only thing uploaded per frame, and only when it changed.
   vtkIdType version = 0;
-  const std::vector<int>* order = this->SortTets(ren, vol, version);
-  if (!order)
+  const std::vector<int>* sorted = this->SortTets(ren, vol, version);
+  if (!sorted)
   {
     this->ReportRenderProblem("The visibility sort gave no order for this mesh.");
     return;
   }
+  const std::vector<int>* order = this->DrawnTets(sorted, version);
+  const vtkIdType drawnKey = order == sorted ? 0 : this->DrawableGeneration;
   const size_t count = order->size();
   const int front = count ? order->front() : -1;
   const int back = count ? order->back() : -1;
   vtkVisibilitySort* sort = this->GetVisibilitySort();
   if (version == 0 || !gl.Order->IsReady(context) || gl.OrderSort != sort ||
-    gl.OrderVersion != version || gl.OrderSize != count || gl.OrderFront != front ||
-    gl.OrderBack != back)
+    gl.OrderVersion != version || gl.OrderDrawn != drawnKey || gl.OrderSize != count ||
+    gl.OrderFront != front || gl.OrderBack != back)
   {
     // Upload() tells failure by glGetError(): errors others left must not
     // count as ours.
@@ -364,6 +496,7 @@ void vtkGPUCellProjectionMapper::RenderVolume(
     }
     gl.OrderSort = sort;
     gl.OrderVersion = version;
+    gl.OrderDrawn = drawnKey;
     gl.OrderSize = count;
     gl.OrderFront = front;
     gl.OrderBack = back;
@@ -450,7 +583,8 @@ void vtkGPUCellProjectionMapper::RenderVolume(
     ostate->vtkglBlendEquation(GL_FUNC_ADD);
   }
   this->LastPasses = 1;
-  this->LastTetsVisited = static_cast<vtkIdType>(count);
+  this->LastTetsVisited = static_cast<vtkIdType>(sorted->size());
+  this->LastTetsDrawn = static_cast<vtkIdType>(count);
 
   // Over the scene, in the renderer's viewport.
   ostate->PopFramebufferBindings();

@@ -50,8 +50,18 @@
  *   the mesh dropped (zero volume) are skipped (GetLastSkippedCells()).  The
  *   sort must return every cell of that grid, back to front; tets it leaves
  *   out are not drawn (warned once).  This costs O(n) CPU work per frame.
- * - Statistics: GetLastTetsVisited() is the tets drawn, GetLastPasses() 1,
- *   GetLastBytesUploaded() the order's 4 bytes per tet when it changed (plus
+ * - Tets that the transfer function makes fully transparent over their
+ *   whole scalar range (zero attenuation in every TF interval their range
+ *   meets, as the GPU's float table has it) add exactly nothing to any
+ *   pixel: with composite blending they are dropped from the sorted order
+ *   before it is uploaded, so they never reach the vertex shader or the
+ *   rasterizer.  The classification is redone when the scalars or the
+ *   transfer function change (O(n), both cores); per frame only the order
+ *   is filtered.  Maximum intensity draws every tet (a transparent maximum
+ *   still hides a smaller opaque one).
+ * - Statistics: GetLastTetsVisited() is the tets sorted, GetLastTetsDrawn()
+ *   those drawn, GetLastPasses() 1,
+ *   GetLastBytesUploaded() the order's 4 bytes per drawn tet when it changed (plus
  *   the mesh when it was uploaded).  GetGPUMemoryBytes() counts the mesh
  *   buffers, not the order (4 bytes per tet more), the index buffer or the
  *   float target.
@@ -115,6 +125,13 @@ public:
    */
   vtkGetMacro(LastSkippedCells, vtkIdType);
 
+  /**
+   * Tets the last frame drew: GetLastTetsVisited() (every tet the sort
+   * ordered) less those the transfer function makes transparent over their
+   * whole scalar range (composite blending only), which are left out.
+   */
+  vtkGetMacro(LastTetsDrawn, vtkIdType);
+
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
 protected:
@@ -131,6 +148,17 @@ protected:
    */
   const std::vector<int>* SortTets(vtkRenderer* ren, vtkVolume* vol, vtkIdType& version);
 
+  /**
+   * Which tets the transfer function leaves any opacity in (Drawable), for
+   * the current scalars and transfer function; returns how many.  A tet
+   * whose attenuation is zero at every scalar it holds adds exactly nothing
+   * to any pixel, so it need not be drawn.
+   */
+  vtkIdType UpdateDrawable();
+
+  /** order less the tets UpdateDrawable() found transparent. */
+  const std::vector<int>* DrawnTets(const std::vector<int>* order, vtkIdType version);
+
   vtkSmartPointer<vtkMPVONCVisibilitySort> DefaultSort;
   vtkSmartPointer<vtkVisibilitySort> Sort;
 
@@ -141,6 +169,21 @@ protected:
   std::vector<int> MappedOrder;
   std::vector<unsigned char> Seen;
   vtkIdType LastSkippedCells = 0;
+  vtkIdType LastTetsDrawn = 0;
+
+  // The drawable tets and what they were computed from.
+  std::vector<unsigned char> Drawable;
+  vtkIdType DrawableCount = 0;
+  vtkMTimeType DrawableScalarsTime = 0;
+  vtkMTimeType DrawableFunctionTime = 0;
+  vtkMTimeType DrawableMeshTime = 0;
+  vtkTetMesh* DrawableMesh = nullptr;
+  vtkIdType DrawableGeneration = 0; // changes with Drawable
+  // The drawn order and what it was made from.
+  std::vector<int> DrawnOrder;
+  const std::vector<int>* DrawnSource = nullptr;
+  vtkIdType DrawnSourceVersion = 0;
+  vtkIdType DrawnGeneration = -1;
 
 private:
   vtkGPUCellProjectionMapper(const vtkGPUCellProjectionMapper&) = delete;

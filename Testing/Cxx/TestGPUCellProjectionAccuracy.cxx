@@ -98,19 +98,27 @@ bool CheckUploads(vtkDataSet* data, vtkVolumeProperty* property)
   renWin->Render();
   const vtkIdType still = mapper->GetLastBytesUploaded();
   const vtkIdType tets = mapper->GetMesh()->GetNumberOfTets();
+  // Only the tets the transfer function leaves some opacity in are drawn,
+  // so only their order is uploaded.
+  const vtkIdType drawn = mapper->GetLastTetsDrawn();
   std::cout << "uploads: first frame " << first << " bytes (mesh " << mapper->GetGPUMemoryBytes()
-            << " + order), moved camera " << moved << " bytes for " << tets
-            << " tets, unmoved camera " << still << " bytes; " << mapper->GetLastFrameMilliseconds()
-            << " ms per frame\n";
+            << " + order), moved camera " << moved << " bytes for " << drawn << " of " << tets
+            << " tets drawn, unmoved camera " << still << " bytes; "
+            << mapper->GetLastFrameMilliseconds() << " ms per frame\n";
   bool ok = true;
-  if (first != mapper->GetGPUMemoryBytes() + 4 * tets)
+  if (!(drawn > 0 && drawn <= tets))
+  {
+    std::cerr << "statistics: " << drawn << " tets drawn of " << tets << "\n";
+    ok = false;
+  }
+  if (first != mapper->GetGPUMemoryBytes() + 4 * drawn)
   {
     std::cerr << "first frame should upload the mesh and the order\n";
     ok = false;
   }
-  if (moved != 4 * tets)
+  if (moved != 4 * drawn)
   {
-    std::cerr << "a moved camera should upload the order alone, 4 bytes per tet\n";
+    std::cerr << "a moved camera should upload the order alone, 4 bytes per drawn tet\n";
     ok = false;
   }
   if (still != 0)
@@ -173,8 +181,8 @@ int TestGPUCellProjectionAccuracy(int argc, char* argv[])
         const bool ok = !bounded || (e.PSNR >= 45.0 && (spx || e.MaxError <= 32.0));
         std::cout << name << " " << cameraNames[camera] << " "
                   << (sortKind == 0 ? "MPVONC" : "cell-centre sort") << ": PSNR " << e.PSNR
-                  << " dB, max error " << e.MaxError << "/255, tets drawn "
-                  << mapper->GetLastTetsVisited();
+                  << " dB, max error " << e.MaxError << "/255, tets sorted "
+                  << mapper->GetLastTetsVisited() << ", drawn " << mapper->GetLastTetsDrawn();
         if (sortKind == 0)
         {
           std::cout << ", cycles broken "

@@ -27,8 +27,10 @@
 #include "vtkVolumeProperty.h"
 #include "vtkXMLUnstructuredGridReader.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
+#include <vector>
 
 int TestGPUCellProjectionMapper(int argc, char* argv[])
 {
@@ -70,6 +72,44 @@ int TestGPUCellProjectionMapper(int argc, char* argv[])
     std::cerr << "FAILED: statistics\n";
     ++failures;
   }
+  // The test transfer function has no opacity up to 12% of the scalar range
+  // (MakeProperty): the tets whose scalars all lie below that node add
+  // nothing and are not drawn.
+  const auto transparentTets = [](vtkGPUCellProjectionMapper* mapper, vtkDataSet* data) {
+    double range[2];
+    data->GetPointData()->GetScalars()->GetRange(range);
+    const float node = static_cast<float>(range[0] + 0.12 * (range[1] - range[0]));
+    vtkDataArray* values = data->GetPointData()->GetScalars();
+    const std::vector<int>& map = mapper->GetMesh()->GetPointMap();
+    std::vector<float> byPoint(static_cast<size_t>(mapper->GetMesh()->GetNumberOfPoints()));
+    for (size_t i = 0; i < map.size(); ++i)
+    {
+      if (map[i] >= 0)
+      {
+        byPoint[static_cast<size_t>(map[i])] = static_cast<float>(values->GetComponent(i, 0));
+      }
+    }
+    vtkIdType count = 0;
+    for (const auto& tet : mapper->GetMesh()->GetTets())
+    {
+      float hi = byPoint[tet[0]];
+      for (int k = 1; k < 4; ++k)
+      {
+        hi = std::max(hi, byPoint[tet[k]]);
+      }
+      count += hi < node ? 1 : 0;
+    }
+    return count;
+  };
+  const vtkIdType loxDrawn = loxTets - transparentTets(convex.Mapper, lox);
+  std::cout << "LOX post: " << convex.Mapper->GetLastTetsDrawn() << " tets drawn, "
+            << loxTets - loxDrawn << " transparent over their whole scalar range\n";
+  if (convex.Mapper->GetLastTetsDrawn() != loxDrawn || !(loxDrawn < loxTets))
+  {
+    std::cerr << "FAILED: " << convex.Mapper->GetLastTetsDrawn() << " tets drawn, expected "
+              << loxDrawn << "\n";
+    ++failures;
+  }
   if (!vtkRegressionTestImageThreshold(window, 0.15))
   {
     ++failures;
@@ -82,10 +122,10 @@ int TestGPUCellProjectionMapper(int argc, char* argv[])
   // Moving the camera uploads the order alone; new scalars the scalars alone.
   convex.Renderer->GetActiveCamera()->Azimuth(20);
   window->Render();
-  if (convex.Mapper->GetLastBytesUploaded() != 4 * loxTets)
+  if (convex.Mapper->GetLastBytesUploaded() != 4 * loxDrawn)
   {
     std::cerr << "FAILED: moving the camera uploaded " << convex.Mapper->GetLastBytesUploaded()
-              << " bytes, expected " << 4 * loxTets << " (the order alone)\n";
+              << " bytes, expected " << 4 * loxDrawn << " (the order of the drawn tets alone)\n";
     ++failures;
   }
   vtkDataArray* scalars = lox->GetPointData()->GetScalars();
