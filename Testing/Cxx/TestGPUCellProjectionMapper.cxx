@@ -13,6 +13,7 @@
 #include "vtkDataSet.h"
 #include "vtkGPUCellProjectionMapper.h"
 #include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkPointDataToCellData.h"
 #include "vtkPolyDataMapper.h"
@@ -24,6 +25,7 @@
 #include "vtkTetMesh.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
+#include "vtkVolumeCollection.h"
 #include "vtkVolumeProperty.h"
 #include "vtkXMLUnstructuredGridReader.h"
 
@@ -137,6 +139,25 @@ int TestGPUCellProjectionMapper(int argc, char* argv[])
   {
     std::cerr << "FAILED: new scalars uploaded " << convex.Mapper->GetLastBytesUploaded()
               << " bytes, expected " << expected << " (the scalars alone)\n";
+    ++failures;
+  }
+
+  // Opacity at the bottom of the range too: every tet is drawn again, and
+  // the order of all of them is uploaded.
+  vtkVolumeCollection* volumes = convex.Renderer->GetVolumes();
+  volumes->InitTraversal();
+  vtkPiecewiseFunction* opacity = volumes->GetNextVolume()->GetProperty()->GetScalarOpacity();
+  double node[4];
+  opacity->GetNodeValue(0, node);
+  node[1] = 0.05;
+  opacity->SetNodeValue(0, node);
+  window->Render();
+  if (convex.Mapper->GetLastTetsDrawn() != loxTets ||
+    convex.Mapper->GetLastBytesUploaded() != 4 * loxTets)
+  {
+    std::cerr << "FAILED: with opacity everywhere " << convex.Mapper->GetLastTetsDrawn()
+              << " tets drawn and " << convex.Mapper->GetLastBytesUploaded()
+              << " bytes uploaded, expected " << loxTets << " and " << 4 * loxTets << "\n";
     ++failures;
   }
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;
