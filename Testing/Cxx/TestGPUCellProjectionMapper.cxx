@@ -13,6 +13,7 @@
 #include "vtkDataSet.h"
 #include "vtkGPUCellProjectionMapper.h"
 #include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkPointDataToCellData.h"
 #include "vtkPolyDataMapper.h"
@@ -24,11 +25,14 @@
 #include "vtkTetMesh.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
+#include "vtkVolumeCollection.h"
 #include "vtkVolumeProperty.h"
 #include "vtkXMLUnstructuredGridReader.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <iostream>
+#include <vector>
 
 int TestGPUCellProjectionMapper(int argc, char* argv[])
 {
@@ -70,6 +74,44 @@ int TestGPUCellProjectionMapper(int argc, char* argv[])
     std::cerr << "FAILED: statistics\n";
     ++failures;
   }
+  // The test transfer function has no opacity up to 12% of the scalar range
+  // (MakeProperty): the tets whose scalars all lie below that node add
+  // nothing and are not drawn.
+  const auto transparentTets = [](vtkGPUCellProjectionMapper* mapper, vtkDataSet* data) {
+    double range[2];
+    data->GetPointData()->GetScalars()->GetRange(range);
+    const float node = static_cast<float>(range[0] + 0.12 * (range[1] - range[0]));
+    vtkDataArray* values = data->GetPointData()->GetScalars();
+    const std::vector<int>& map = mapper->GetMesh()->GetPointMap();
+    std::vector<float> byPoint(static_cast<size_t>(mapper->GetMesh()->GetNumberOfPoints()));
+    for (size_t i = 0; i < map.size(); ++i)
+    {
+      if (map[i] >= 0)
+      {
+        byPoint[static_cast<size_t>(map[i])] = static_cast<float>(values->GetComponent(i, 0));
+      }
+    }
+    vtkIdType count = 0;
+    for (const auto& tet : mapper->GetMesh()->GetTets())
+    {
+      float hi = byPoint[tet[0]];
+      for (int k = 1; k < 4; ++k)
+      {
+        hi = std::max(hi, byPoint[tet[k]]);
+      }
+      count += hi < node ? 1 : 0;
+    }
+    return count;
+  };
+  const vtkIdType loxDrawn = loxTets - transparentTets(convex.Mapper, lox);
+  std::cout << "LOX post: " << convex.Mapper->GetLastTetsDrawn() << " tets drawn, "
+            << loxTets - loxDrawn << " transparent over their whole scalar range\n";
+  if (convex.Mapper->GetLastTetsDrawn() != loxDrawn || !(loxDrawn < loxTets))
+  {
+    std::cerr << "FAILED: " << convex.Mapper->GetLastTetsDrawn() << " tets drawn, expected "
+              << loxDrawn << "\n";
+    ++failures;
+  }
   if (!vtkRegressionTestImageThreshold(window, 0.15))
   {
     ++failures;
@@ -82,10 +124,10 @@ int TestGPUCellProjectionMapper(int argc, char* argv[])
   // Moving the camera uploads the order alone; new scalars the scalars alone.
   convex.Renderer->GetActiveCamera()->Azimuth(20);
   window->Render();
-  if (convex.Mapper->GetLastBytesUploaded() != 4 * loxTets)
+  if (convex.Mapper->GetLastBytesUploaded() != 4 * loxDrawn)
   {
     std::cerr << "FAILED: moving the camera uploaded " << convex.Mapper->GetLastBytesUploaded()
-              << " bytes, expected " << 4 * loxTets << " (the order alone)\n";
+              << " bytes, expected " << 4 * loxDrawn << " (the order of the drawn tets alone)\n";
     ++failures;
   }
   vtkDataArray* scalars = lox->GetPointData()->GetScalars();
@@ -97,6 +139,25 @@ int TestGPUCellProjectionMapper(int argc, char* argv[])
   {
     std::cerr << "FAILED: new scalars uploaded " << convex.Mapper->GetLastBytesUploaded()
               << " bytes, expected " << expected << " (the scalars alone)\n";
+    ++failures;
+  }
+
+  // Opacity at the bottom of the range too: every tet is drawn again, and
+  // the order of all of them is uploaded.
+  vtkVolumeCollection* volumes = convex.Renderer->GetVolumes();
+  volumes->InitTraversal();
+  vtkPiecewiseFunction* opacity = volumes->GetNextVolume()->GetProperty()->GetScalarOpacity();
+  double node[4];
+  opacity->GetNodeValue(0, node);
+  node[1] = 0.05;
+  opacity->SetNodeValue(0, node);
+  window->Render();
+  if (convex.Mapper->GetLastTetsDrawn() != loxTets ||
+    convex.Mapper->GetLastBytesUploaded() != 4 * loxTets)
+  {
+    std::cerr << "FAILED: with opacity everywhere " << convex.Mapper->GetLastTetsDrawn()
+              << " tets drawn and " << convex.Mapper->GetLastBytesUploaded()
+              << " bytes uploaded, expected " << loxTets << " and " << 4 * loxTets << "\n";
     ++failures;
   }
   return failures ? EXIT_FAILURE : EXIT_SUCCESS;
