@@ -12,6 +12,8 @@ set(tetvolume_shaders
   glsl/vtkTetProjectionFS.glsl
   glsl/vtkTetScalarMergeVS.glsl
   glsl/vtkTetScalarMergeFS.glsl
+  glsl/vtkTetReduceDepthFS.glsl
+  glsl/vtkTetUpsampleFS.glsl
   )
 set(tetvolume_shader_sources)
 set(tetvolume_shader_headers)
@@ -62,6 +64,7 @@ set(private_classes
   vtkTetKdTree
   vtkTetPointLocator
   vtkTetRayCastEntryMask
+  vtkTetReducedImage
   vtkTetScalarMerge
   vtkTetSegmentIntegral
   )

@@ -324,9 +324,11 @@ void vtkGPUCellProjectionMapper::RenderVolume(
   }
   vtkOpenGLState* ostate = context->GetState();
 
-  int width, height, originX, originY;
-  ren->GetTiledSizeAndOrigin(&width, &height, &originX, &originY);
-  if (width <= 0 || height <= 0)
+  // The image: the viewport's, or coarser in an interactive frame.
+  const FrameViewport vp = this->GetFrameViewport(ren);
+  const int width = vp.RayWidth;
+  const int height = vp.RayHeight;
+  if (vp.Width <= 0 || vp.Height <= 0)
   {
     return;
   }
@@ -371,7 +373,7 @@ void vtkGPUCellProjectionMapper::RenderVolume(
   }
 
   const vtkTetFrame frames = vtkTetFrame::Compute(
-    ren, vol, this->Buffers->GetCenter(), this->Buffers->GetScale(), width, height);
+    ren, vol, this->Buffers->GetCenter(), this->Buffers->GetScale(), width, height, vp.GetAspect());
   const glm::dmat4& mvp = frames.MVP;
   // The eye (w = 1), or the direction toward the viewer (w = 0), exactly as
   // the fragment shader's rays see it.
@@ -389,8 +391,7 @@ void vtkGPUCellProjectionMapper::RenderVolume(
   ostate->vtkglDisable(GL_SCISSOR_TEST);
   // The opaque scene's depth, before we bind anything of ours (and with
   // no scissor box: it would clip the multisample resolve).
-  gl.OpaqueDepth->Capture(context, originX, originY, width, height);
-  vtkTextureObject* opaqueDepth = gl.OpaqueDepth->GetTexture();
+  vtkTextureObject* opaqueDepth = this->CaptureOpaqueDepth(context, vp, gl.OpaqueDepth);
   ostate->vtkglDepthMask(GL_FALSE);
 
   // Draw every tet's visible faces back to front into the float target.
@@ -454,9 +455,10 @@ void vtkGPUCellProjectionMapper::RenderVolume(
 
   // Over the scene, in the renderer's viewport.
   ostate->PopFramebufferBindings();
-  ostate->vtkglViewport(originX, originY, width, height);
+  this->BeginComposite(context, vp);
   gl.Composite->Render(
     context, gl.Accum, gl.Accum, 0, this->Table, this->TransferFunction); // MIP: max in red
+  this->EndComposite(context, vp);
   this->ForgetRenderProblems();
   vtkOpenGLCheckErrorMacro("failed after vtkGPUCellProjectionMapper::RenderVolume");
 }

@@ -285,9 +285,11 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
   }
   vtkOpenGLState* ostate = context->GetState();
 
-  int width, height, originX, originY;
-  ren->GetTiledSizeAndOrigin(&width, &height, &originX, &originY);
-  if (width <= 0 || height <= 0)
+  // The rays' image: the viewport's, or coarser in an interactive frame.
+  const FrameViewport vp = this->GetFrameViewport(ren);
+  const int width = vp.RayWidth;
+  const int height = vp.RayHeight;
+  if (vp.Width <= 0 || vp.Height <= 0)
   {
     return;
   }
@@ -297,15 +299,14 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
     return;
   }
   // The opaque scene's depth, before we bind anything of ours.
-  gl.Depth->Capture(context, originX, originY, width, height);
-  gl.OpaqueDepth = gl.Depth->GetTexture();
+  gl.OpaqueDepth = this->CaptureOpaqueDepth(context, vp, gl.Depth);
 
   Frame frame;
   frame.GL = &gl;
   frame.Context = context;
   frame.State = ostate;
   frame.Transforms = vtkTetFrame::Compute(
-    ren, vol, this->Buffers->GetCenter(), this->Buffers->GetScale(), width, height);
+    ren, vol, this->Buffers->GetCenter(), this->Buffers->GetScale(), width, height, vp.GetAspect());
   frame.Width = width;
   frame.Height = height;
   this->ComputeRayStarts(ren->GetActiveCamera(), frame);
@@ -332,9 +333,10 @@ void vtkGPUTetraRayCastMapper::RenderVolume(
 
   // Over the scene, in the renderer's viewport.
   ostate->PopFramebufferBindings();
-  ostate->vtkglViewport(originX, originY, width, height);
+  this->BeginComposite(context, vp);
   gl.Composite->Render(context, gl.Accum[frame.Current], gl.State[frame.Current],
     TET_STATE_MAX_SCALAR, this->Table, this->TransferFunction);
+  this->EndComposite(context, vp);
   this->ForgetRenderProblems();
   vtkOpenGLCheckErrorMacro("failed after vtkGPUTetraRayCastMapper::RenderVolume");
 }

@@ -14,7 +14,7 @@
 
 //------------------------------------------------------------------------------
 vtkTetFrame vtkTetFrame::Compute(vtkRenderer* ren, vtkVolume* vol, const double center[3],
-  double scale, int width, int height)
+  double scale, int width, int height, double aspect)
 {
   auto maxAbs = [](const auto& m, int n) {
     double v = 0.0;
@@ -35,7 +35,7 @@ vtkTetFrame vtkTetFrame::Compute(vtkRenderer* ren, vtkVolume* vol, const double 
   f.DataToWorld = vtkTetToGLM(vol->GetMatrix());
   const glm::dmat4 worldToClip =
     vtkTetToGLM(ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
-      static_cast<double>(width) / height, -1, 1));
+      aspect > 0.0 ? aspect : static_cast<double>(width) / height, -1, 1));
   f.MVP = worldToClip * f.DataToWorld * normToData;
   f.MVP /= maxAbs(f.MVP, 4);
   f.InverseMVP = glm::inverse(f.MVP);

@@ -32,10 +32,12 @@ class vtkTetFrame
 public:
   /**
    * The frame of `vol` seen by `ren`'s camera in a width x height target,
-   * for buffers whose normalized frame has this centre and scale.
+   * for buffers whose normalized frame has this centre and scale.  The
+   * projection's aspect ratio is width / height unless `aspect` is given
+   * (a coarse target covering a viewport of another shape, to rounding).
    */
   static vtkTetFrame Compute(vtkRenderer* ren, vtkVolume* vol, const double center[3],
-    double scale, int width, int height);
+    double scale, int width, int height, double aspect = 0.0);
 
   /** tetInvMVP, tetRayNear, tetRayDir and tetViewportSize: what tetPixelRay() reads. */
   void SetRayUniforms(vtkShaderProgram* program) const;

@@ -16,8 +16,11 @@
 #include "vtkTetGLUtilities.h"
 #include "vtkTetMesh.h"
 #include "vtkTetMeshBuffers.h"
+#include "vtkTetOpaqueDepth.h"
 #include "vtkTetPreIntegrationTable.h"
+#include "vtkTetReducedImage.h"
 #include "vtkTetTransferFunction.h"
+#include "vtkTextureObject.h"
 #include "vtkTimerLog.h"
 #include "vtkUnstructuredGrid.h"
 #include "vtkVolume.h"
@@ -33,6 +36,7 @@ vtkTetVolumeMapper::vtkTetVolumeMapper()
   this->TransferFunction = vtkSmartPointer<vtkTetTransferFunction>::New();
   this->Table = vtkSmartPointer<vtkTetPreIntegrationTable>::New();
   this->Buffers = vtkSmartPointer<vtkTetMeshBuffers>::New();
+  this->ReducedImage = vtkSmartPointer<vtkTetReducedImage>::New();
   // Mesh preparation is the long part of a first frame: it is the mapper's
   // progress (ProgressEvent, GetProgress()).
   vtkNew<vtkCallbackCommand> forward;
@@ -306,9 +310,94 @@ void vtkTetVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   this->RenderProblemReported = false;
+  this->ChooseImageSampleDistance(vol);
+  const FrameViewport vp = this->GetFrameViewport(ren);
+  if (vp.IsReduced() && !this->ReducedImage->Prepare(context, vp.RayWidth, vp.RayHeight))
+  {
+    this->ReportRenderProblem(
+      "Could not make the coarse image of interactive frames: they are drawn in full.", true);
+    this->FrameSampleDistance = 1.0;
+  }
+  this->LastImageSampleDistance = this->FrameSampleDistance > 1.0 && vp.IsReduced()
+    ? static_cast<double>(vp.Width) / vp.RayWidth
+    : 1.0;
+  // As VTK's mappers time it: the frame, not the input's preparation.
+  const double drawStart = vtkTimerLog::GetUniversalTime();
   this->RenderVolume(ren, vol, context);
+  const double end = vtkTimerLog::GetUniversalTime();
+  this->LastDrawSeconds = end - drawStart;
+  this->TimeToDraw = this->LastDrawSeconds;
   this->LastInputError.clear();
-  this->LastFrameMilliseconds = 1000.0 * (vtkTimerLog::GetUniversalTime() - start);
+  this->LastFrameMilliseconds = 1000.0 * (end - start);
+}
+
+//------------------------------------------------------------------------------
+void vtkTetVolumeMapper::ChooseImageSampleDistance(vtkVolume* vol)
+{
+  if (this->AutoAdjustSampleDistances)
+  {
+    // A frame's cost grows with its pixels, 1 / d^2.  The first frame (no
+    // time yet) and a still render's (hours allocated) come out at the
+    // minimum; changes under 10% are not made, so that the coarse image's
+    // size does not change every frame.
+    const double allocated = vol->GetAllocatedRenderTime();
+    double d = this->ImageSampleDistance;
+    const double proposed = this->LastDrawSeconds > 0.0 && allocated > 0.0
+      ? d * std::sqrt(this->LastDrawSeconds / allocated)
+      : 0.0;
+    if (std::abs(proposed - d) > 0.1 * d)
+    {
+      d = proposed;
+    }
+    d = std::min(d, static_cast<double>(this->MaximumImageSampleDistance));
+    d = std::max(d, static_cast<double>(this->MinimumImageSampleDistance));
+    // Set without Modified(), as VTK's mappers do: it is the frame's state.
+    this->ImageSampleDistance = static_cast<float>(d);
+  }
+  this->FrameSampleDistance = this->ImageSampleDistance;
+}
+
+//------------------------------------------------------------------------------
+vtkTetVolumeMapper::FrameViewport vtkTetVolumeMapper::GetFrameViewport(vtkRenderer* ren) const
+{
+  FrameViewport vp;
+  ren->GetTiledSizeAndOrigin(&vp.Width, &vp.Height, &vp.OriginX, &vp.OriginY);
+  vtkTetReducedImage::GetReducedSize(
+    vp.Width, vp.Height, this->FrameSampleDistance, vp.RayWidth, vp.RayHeight);
+  return vp;
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkTetVolumeMapper::CaptureOpaqueDepth(
+  vtkOpenGLRenderWindow* context, const FrameViewport& vp, vtkTetOpaqueDepth* depth)
+{
+  depth->Capture(context, vp.OriginX, vp.OriginY, vp.Width, vp.Height);
+  if (!vp.IsReduced())
+  {
+    return depth->GetTexture();
+  }
+  return this->ReducedImage->ReduceDepth(context, depth->GetTexture(), vp.RayWidth, vp.RayHeight);
+}
+
+//------------------------------------------------------------------------------
+void vtkTetVolumeMapper::BeginComposite(vtkOpenGLRenderWindow* context, const FrameViewport& vp)
+{
+  if (vp.IsReduced())
+  {
+    this->ReducedImage->BeginComposite(context, vp.RayWidth, vp.RayHeight);
+  }
+  else
+  {
+    context->GetState()->vtkglViewport(vp.OriginX, vp.OriginY, vp.Width, vp.Height);
+  }
+}
+
+void vtkTetVolumeMapper::EndComposite(vtkOpenGLRenderWindow* context, const FrameViewport& vp)
+{
+  if (vp.IsReduced())
+  {
+    this->ReducedImage->EndComposite(context, vp.OriginX, vp.OriginY, vp.Width, vp.Height);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -317,6 +406,7 @@ void vtkTetVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
   this->Buffers->ReleaseGraphicsResources(window);
   this->Table->ReleaseGraphicsResources(window);
   this->TransferFunction->ReleaseGraphicsResources(window);
+  this->ReducedImage->ReleaseGraphicsResources(window);
 }
 
 //------------------------------------------------------------------------------
@@ -346,6 +436,11 @@ void vtkTetVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OpacityConvention: " << this->OpacityConvention << "\n";
   os << indent << "MergeDuplicatePoints: " << this->MergeDuplicatePoints << "\n";
   os << indent << "CollectStatistics: " << this->CollectStatistics << "\n";
+  os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
+  os << indent << "MinimumImageSampleDistance: " << this->MinimumImageSampleDistance << "\n";
+  os << indent << "MaximumImageSampleDistance: " << this->MaximumImageSampleDistance << "\n";
+  os << indent << "AutoAdjustSampleDistances: " << this->AutoAdjustSampleDistances << "\n";
+  os << indent << "LastImageSampleDistance: " << this->LastImageSampleDistance << "\n";
   os << indent << "LastTetsVisited: " << this->LastTetsVisited << "\n";
   os << indent << "LastPasses: " << this->LastPasses << "\n";
   os << indent << "LastFrameMilliseconds: " << this->LastFrameMilliseconds << "\n";

@@ -12,6 +12,17 @@
  *
  * Preparing a new mesh reports progress (ProgressEvent, GetProgress()).
  *
+ * Interactive frames, as VTK's volume mappers do them: with
+ * AutoAdjustSampleDistances on (the default), each frame's rays run at an
+ * image sample distance chosen from the last frame's time and the volume's
+ * allocated render time (the render window's desired update rate, which
+ * VTK's interactor raises while the user drags and drops again for the
+ * still render), between MinimumImageSampleDistance and
+ * MaximumImageSampleDistance; with it off, at ImageSampleDistance.  Above 1
+ * the rays run in a coarser image that is upsampled over the scene (see
+ * vtkTetReducedImage); at 1 or less the frame is the full one, the same
+ * picture to the bit as with the feature off (there is no supersampling).
+ *
  * Scalars are chosen as VTK's mappers choose them (SetScalarMode,
  * SelectScalarArray); for multi-component arrays, the magnitude or one
  * component (SetVectorMode).  Cell scalars are constant per tet.  NaN and
@@ -33,7 +44,10 @@ class vtkDataSet;
 class vtkOpenGLRenderWindow;
 class vtkTetMesh;
 class vtkTetMeshBuffers;
+class vtkTetOpaqueDepth;
 class vtkTetPreIntegrationTable;
+class vtkTetReducedImage;
+class vtkTextureObject;
 class vtkTetTransferFunction;
 
 class VTKRENDERINGTETVOLUME_EXPORT vtkTetVolumeMapper : public vtkUnstructuredGridVolumeMapper
@@ -96,6 +110,48 @@ public:
   vtkGetMacro(MergeDuplicatePoints, bool);
   vtkBooleanMacro(MergeDuplicatePoints, bool);
   ///@}
+
+  ///@{
+  /**
+   * Sampling distance in the image plane, in pixels: 1 casts a ray per
+   * pixel, 2 one per 2 x 2 pixels (the picture upsampled).  With
+   * AutoAdjustSampleDistances on, the mapper sets it every frame.  Default
+   * 1, clamped to [0.1, 100] as in VTK; below 1 it draws the full frame.
+   */
+  vtkSetClampMacro(ImageSampleDistance, float, 0.1f, 100.0f);
+  vtkGetMacro(ImageSampleDistance, float);
+  ///@}
+
+  ///@{
+  /**
+   * The range AutoAdjustSampleDistances keeps the image sample distance in.
+   * Defaults 1 and 10, clamped to [0.1, 100].
+   */
+  vtkSetClampMacro(MinimumImageSampleDistance, float, 0.1f, 100.0f);
+  vtkGetMacro(MinimumImageSampleDistance, float);
+  vtkSetClampMacro(MaximumImageSampleDistance, float, 0.1f, 100.0f);
+  vtkGetMacro(MaximumImageSampleDistance, float);
+  ///@}
+
+  ///@{
+  /**
+   * Whether the image sample distance follows the volume's allocated render
+   * time: scaled by the square root of the last frame's time over it (a
+   * frame's cost grows with its pixels), changed only by more than 10%,
+   * within [MinimumImageSampleDistance, MaximumImageSampleDistance].  A
+   * still render's allocated time (VTK's default desired update rate of
+   * 0.0001 frames per second) gives the minimum.  On by default.
+   */
+  vtkSetClampMacro(AutoAdjustSampleDistances, vtkTypeBool, 0, 1);
+  vtkGetMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  vtkBooleanMacro(AutoAdjustSampleDistances, vtkTypeBool);
+  ///@}
+
+  /**
+   * The image sample distance the last frame's rays ran at: 1 for a full
+   * frame, else the viewport's width over the coarse image's.
+   */
+  vtkGetMacro(LastImageSampleDistance, double);
 
   /** Bytes of mesh structures this mapper holds on the GPU (for all windows). */
   vtkIdType GetGPUMemoryBytes();
@@ -176,6 +232,38 @@ protected:
    */
   void ForgetRenderProblems();
 
+  /** The renderer's tile and the size this frame's rays run at. */
+  struct FrameViewport
+  {
+    int Width = 0; // the tile's
+    int Height = 0;
+    int OriginX = 0;
+    int OriginY = 0;
+    int RayWidth = 0; // the rays' image: the tile's, or less
+    int RayHeight = 0;
+    bool IsReduced() const { return this->RayWidth != this->Width || this->RayHeight != this->Height; }
+    double GetAspect() const { return static_cast<double>(this->Width) / this->Height; }
+  };
+  FrameViewport GetFrameViewport(vtkRenderer* ren) const;
+
+  /** This frame's image sample distance (see AutoAdjustSampleDistances). */
+  void ChooseImageSampleDistance(vtkVolume* vol);
+
+  /**
+   * The opaque depth this frame's rays stop at: `depth` captures the tile's
+   * (from the bound read framebuffer); a reduced frame gets it reduced.
+   */
+  vtkTextureObject* CaptureOpaqueDepth(
+    vtkOpenGLRenderWindow* context, const FrameViewport& vp, vtkTetOpaqueDepth* depth);
+
+  /**
+   * Around the mapper's composite pass, with the mapper's framebuffers
+   * bound as the scene had them: a full frame composites into the tile, a
+   * reduced one into a coarse image that EndComposite() upsamples into it.
+   */
+  void BeginComposite(vtkOpenGLRenderWindow* context, const FrameViewport& vp);
+  void EndComposite(vtkOpenGLRenderWindow* context, const FrameViewport& vp);
+
   vtkSmartPointer<vtkTetMesh> Mesh;
   vtkSmartPointer<vtkTetTransferFunction> TransferFunction;
   vtkSmartPointer<vtkTetPreIntegrationTable> Table;
@@ -186,6 +274,14 @@ protected:
   int OpacityConvention = UNSTRUCTURED_GRID_OPACITY;
   bool MergeDuplicatePoints = false;
   bool CollectStatistics = true;
+  float ImageSampleDistance = 1.0f;
+  float MinimumImageSampleDistance = 1.0f;
+  float MaximumImageSampleDistance = 10.0f;
+  vtkTypeBool AutoAdjustSampleDistances = 1;
+  double LastImageSampleDistance = 1.0;
+  double FrameSampleDistance = 1.0; // this frame's, for GetFrameViewport
+  double LastDrawSeconds = 0.0;     // RenderVolume()'s time, at ImageSampleDistance
+  vtkSmartPointer<vtkTetReducedImage> ReducedImage;
 
   // Scalars as uploaded, with what they were made from.
   std::vector<float> ScalarValues;

@@ -25,6 +25,8 @@ set(tetvolume_cxx_tests
   TestTetHeadlessRenderWindow
 
   TestGPUCellProjectionWatertight
+  TestGPUTetraRayCastInteractive
+  TestGPUCellProjectionInteractive
   )
 set(tetvolume_test_sources)
 foreach (test IN LISTS tetvolume_cxx_tests)
@@ -34,7 +36,8 @@ endforeach ()
 create_test_sourcelist(tetvolume_driver_sources TetVolumeCxxTests.cxx ${tetvolume_test_sources})
 list(TRANSFORM tetvolume_driver_sources REPLACE "^(Test[^/]*\\.cxx)$" "Cxx/\\1")
 add_executable(TetVolumeCxxTests ${tetvolume_driver_sources} Cxx/TetVolumeTestUtilities.cxx
-  Cxx/TetVolumeBadInputCases.cxx Cxx/TetVolumeLifecycleCases.cxx Cxx/TetVolumeWatertightBox.cxx)
+  Cxx/TetVolumeBadInputCases.cxx Cxx/TetVolumeLifecycleCases.cxx Cxx/TetVolumeWatertightBox.cxx
+  Cxx/TetVolumeInteractiveCases.cxx)
 target_include_directories(TetVolumeCxxTests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Cxx")
 target_link_libraries(TetVolumeCxxTests PRIVATE
   TetVolume::RenderingTetVolume glm::glm
