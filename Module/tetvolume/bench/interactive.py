@@ -6,8 +6,8 @@ VTK's interactor does while the user drags, so that AutoAdjustSampleDistances
 lowers the image sampling; then the still render (the window's default rate
 of 0.0001).  Reported per mapper: the median wall clock of an interactive
 frame (``Render()`` + ``WaitForCompletion()``), the image sample distance the
-frames settled at, the PSNR of the last interactive frame against the still
-(full-resolution) frame of the same camera (:func:`tetvolume.images.compare`)
+frames settled at, the PSNR of one more interactive frame (its distance
+given) against the still (full-resolution) frame of the same camera (:func:`tetvolume.images.compare`)
 and VTK PT's median full frame of the same scene in the same run.
 
 Usage::
@@ -105,7 +105,8 @@ def main(argv=None):
             print(f"  {r['mapper']:<11} interactive {r['interactive_frame_ms']:7.1f} ms "
                   f"(max {r['interactive_frame_ms_max']:.1f}) at image sample distance "
                   f"{r['image_sample_distance']:.2f}{ratio}; PSNR vs still "
-                  f"{r['psnr_vs_still']:.1f} dB; still {r['still_frame_ms']:.0f} ms "
+                  f"{r['psnr_vs_still']:.1f} dB (a frame at "
+                  f"{r['grab_image_sample_distance']:.2f}); still {r['still_frame_ms']:.0f} ms "
                   f"(distance {r['still_image_sample_distance']:g})")
         else:
             print(f"  {r['mapper']:<11} full frame {r['full_frame_ms']:7.1f} ms")
