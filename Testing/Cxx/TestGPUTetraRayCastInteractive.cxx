@@ -12,13 +12,15 @@
 int TestGPUTetraRayCastInteractive(int argc, char* argv[])
 {
   tetvolume_test::InteractiveBounds bounds;
-  // Measured 58.2, 51.6 and 57.1 dB (llvmpipe, 256 x 256), less 2 to 3 dB
-  // for other rasterizers' rounding.
+  // Measured 58.2, 51.6, 57.1 and 43.8 dB (llvmpipe), less 2 to 3 dB for
+  // other rasterizers' rounding.
   bounds.MinPSNR2 = 56.0;
   bounds.MinPSNR4 = 49.0;
   bounds.MinPSNRSphere2 = 54.0;
-  const int failures = tetvolume_test::CheckInteractiveFrames(tetvolume_test::DataDirectory(argc, argv),
-    tetvolume_test::TempDirectory(argc, argv), [] {
+  bounds.MinPSNRGallery2 = 41.0;
+  const int failures = tetvolume_test::CheckInteractiveFrames(
+    tetvolume_test::DataDirectory(argc, argv), tetvolume_test::TempDirectory(argc, argv),
+    [] {
       auto mapper = vtkSmartPointer<vtkGPUTetraRayCastMapper>::New();
       mapper->SetOpacityThreshold(1.0); // compared with the exact reference: no early end
       return mapper;

@@ -45,7 +45,8 @@ int Expect(bool ok, const std::string& what)
 int CheckSettings(vtkTetVolumeMapper* m)
 {
   int failures = 0;
-  failures += Expect(m->GetAutoAdjustSampleDistances() == 1, "AutoAdjustSampleDistances on by default");
+  failures +=
+    Expect(m->GetAutoAdjustSampleDistances() == 1, "AutoAdjustSampleDistances on by default");
   failures += Expect(m->GetImageSampleDistance() == 1.0f, "ImageSampleDistance 1 by default");
   failures += Expect(m->GetMinimumImageSampleDistance() == 1.0f, "minimum 1 by default");
   failures += Expect(m->GetMaximumImageSampleDistance() == 10.0f, "maximum 10 by default");
@@ -61,7 +62,8 @@ int CheckSettings(vtkTetVolumeMapper* m)
   m->SetMaximumImageSampleDistance(500.0f);
   failures += Expect(m->GetMaximumImageSampleDistance() == 100.0f, "maximum clamped to 100");
   m->SetAutoAdjustSampleDistances(7);
-  failures += Expect(m->GetAutoAdjustSampleDistances() == 1, "AutoAdjustSampleDistances clamped to 1");
+  failures +=
+    Expect(m->GetAutoAdjustSampleDistances() == 1, "AutoAdjustSampleDistances clamped to 1");
   m->AutoAdjustSampleDistancesOff();
   failures += Expect(m->GetAutoAdjustSampleDistances() == 0, "AutoAdjustSampleDistancesOff");
   return failures;
@@ -114,13 +116,29 @@ int CheckInteractiveFrames(const std::string& dataDir, const std::string& tempDi
       return m;
     });
     Gallery on = RenderGallery(dataDir, make);
-    const ImageError e = CompareImages(Grab(off.Window), Grab(on.Window));
+    const vtkSmartPointer<vtkImageData> still = Grab(on.Window);
+    const ImageError e = CompareImages(Grab(off.Window), still);
     std::cout << "gallery, AutoAdjustSampleDistances on vs off: max error " << e.MaxError << "\n";
-    failures += Expect(e.MaxError == 0.0, "the gallery's still render differs with the feature on");
+    failures +=
+      Expect(e.MaxError == 0.0, "the gallery's still render differs with the feature on");
     for (auto& m : on.Mappers)
     {
       failures += Expect(m->GetLastImageSampleDistance() == 1.0, "a still render was not full");
     }
+    // Every scene of the gallery (maximum intensity, cell scalars, the
+    // camera inside, opaque geometry, parallel projection) at distance 2.
+    Gallery coarse = RenderGallery(dataDir, [&] {
+      vtkSmartPointer<vtkTetVolumeMapper> m = make();
+      m->AutoAdjustSampleDistancesOff();
+      m->SetImageSampleDistance(2.0f);
+      return m;
+    });
+    const vtkSmartPointer<vtkImageData> image = Grab(coarse.Window);
+    WritePNG(image, tempDir + "/InteractiveGallery2.png");
+    const ImageError c = CompareImages(image, still);
+    std::cout << "gallery at image sample distance 2 vs the still render: PSNR " << c.PSNR
+              << " dB, max error " << c.MaxError << "\n";
+    failures += Expect(c.PSNR >= bounds.MinPSNRGallery2, "the gallery at distance 2 is off");
   }
 
   vtkSmartPointer<vtkDataSet> lox = LoadDataset(dataDir, "lox");
@@ -131,7 +149,8 @@ int CheckInteractiveFrames(const std::string& dataDir, const std::string& tempDi
     vtkSmartPointer<vtkTetVolumeMapper> mapper = make();
     Scene scene(mapper, lox, size);
     const vtkSmartPointer<vtkImageData> still = scene.Render();
-    failures += Expect(mapper->GetLastImageSampleDistance() == 1.0, "the first frame was not full");
+    failures +=
+      Expect(mapper->GetLastImageSampleDistance() == 1.0, "the first frame was not full");
     scene.Window->SetDesiredUpdateRate(1000.0); // 1 ms: far less than any frame here
     scene.Render();
     const vtkSmartPointer<vtkImageData> coarse = scene.Render();
@@ -140,10 +159,12 @@ int CheckInteractiveFrames(const std::string& dataDir, const std::string& tempDi
               << scene.Volume->GetAllocatedRenderTime() << " s, last frame "
               << mapper->GetTimeToDraw() << " s)\n";
     failures += Expect(d > 1.5 && d <= 10.5, "a short allocated time gave no coarse frame");
-    failures += Expect(CompareImages(coarse, still).MaxError > 0.0, "the coarse frame is the full one");
+    failures +=
+      Expect(CompareImages(coarse, still).MaxError > 0.0, "the coarse frame is the full one");
     scene.Window->SetDesiredUpdateRate(0.0001); // the still render's
     const vtkSmartPointer<vtkImageData> again = scene.Render();
-    failures += Expect(mapper->GetLastImageSampleDistance() == 1.0, "the still render was not full");
+    failures +=
+      Expect(mapper->GetLastImageSampleDistance() == 1.0, "the still render was not full");
     failures += Expect(CompareImages(again, still).MaxError == 0.0,
       "the still render after interaction differs from the first");
   }
@@ -165,7 +186,8 @@ int CheckInteractiveFrames(const std::string& dataDir, const std::string& tempDi
     WritePNG(image, tempDir + "/InteractiveLox" + std::to_string(d) + ".png");
     failures += Expect(mapper->GetLastImageSampleDistance() == d, "not drawn at the distance set");
     const double bound = d == 2 ? bounds.MinPSNR2 : d == 4 ? bounds.MinPSNR4 : 0.0;
-    failures += Expect(e.PSNR >= bound, "a coarse frame is further from the reference than its bound");
+    failures +=
+      Expect(e.PSNR >= bound, "a coarse frame is further from the reference than its bound");
   }
 
   // An opaque sphere cutting the mesh: coarse rays stop at its depth and the
@@ -190,7 +212,8 @@ int CheckInteractiveFrames(const std::string& dataDir, const std::string& tempDi
     const ImageError e = CompareImages(images[1], images[0]);
     std::cout << "opaque sphere in LOX post at 2 vs the full frame: PSNR " << e.PSNR
               << " dB, max error " << e.MaxError << "\n";
-    failures += Expect(e.PSNR >= bounds.MinPSNRSphere2, "the coarse frame with opaque geometry is off");
+    failures +=
+      Expect(e.PSNR >= bounds.MinPSNRSphere2, "the coarse frame with opaque geometry is off");
   }
   return failures;
 }

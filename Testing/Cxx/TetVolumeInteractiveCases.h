@@ -18,6 +18,7 @@ struct InteractiveBounds
   double MinPSNR2 = 0.0;       // LOX post at image sample distance 2 vs the exact reference
   double MinPSNR4 = 0.0;       // ... at 4
   double MinPSNRSphere2 = 0.0; // an opaque sphere in LOX post at 2 vs the mapper's full frame
+  double MinPSNRGallery2 = 0.0; // the eight-viewport gallery at 2 vs its still render
 };
 
 /**
