@@ -241,7 +241,10 @@ protected:
     int OriginY = 0;
     int RayWidth = 0; // the rays' image: the tile's, or less
     int RayHeight = 0;
-    bool IsReduced() const { return this->RayWidth != this->Width || this->RayHeight != this->Height; }
+    bool IsReduced() const
+    {
+      return this->RayWidth != this->Width || this->RayHeight != this->Height;
+    }
     double GetAspect() const { return static_cast<double>(this->Width) / this->Height; }
   };
   FrameViewport GetFrameViewport(vtkRenderer* ren) const;
