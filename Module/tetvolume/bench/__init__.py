@@ -25,6 +25,8 @@ The modules, one job each:
 - :mod:`.report`: accuracy, speed ratios, summary and ``BENCHMARKS.md``.
 - :mod:`.plots`: frame-time and PSNR plots, the contact sheet.
 - :mod:`.interleave`: ``--interleaved``, the mappers frame by frame in turn.
+- :mod:`.interactive`: ``python -m tetvolume.bench.interactive``, interactive frames
+  (a raised desired update rate, AutoAdjustSampleDistances) against the still one.
 
 What it measures
 ----------------
