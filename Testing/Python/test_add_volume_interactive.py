@@ -3,9 +3,11 @@
 The drag is simulated through the window's interactor (pyvista's trackball
 style): a left-button press, mouse moves, a release.  The style renders each
 move at the interactor's desired update rate and a still frame on release.
-Our mappers have no reduced interactive mode yet, so each interactive frame
-must be the full picture, as is the still one; all of them are compared with
-an off-screen plotter rendering the same camera.
+With AutoAdjustSampleDistances (on by default) an interactive frame may run
+at a coarser image sampling (here at most 2, MaximumImageSampleDistance);
+a frame at 1, and the still frame always, must be the full picture, and a
+coarser one close to it; all of them are compared with an off-screen
+plotter rendering the same camera.
 """
 
 import numpy as np
@@ -13,6 +15,8 @@ import pytest
 from conftest import needs_display
 
 SIZE = (200, 200)
+# SPX's frames at distance 2 measured 42.7-43.6 dB (both mappers, llvmpipe).
+MIN_COARSE_PSNR = 40.0
 
 
 def _grab(window):
@@ -51,13 +55,15 @@ def test_dragging_a_real_window(spx_path, method):
     spx = pyvista.read(spx_path)
     pl = pyvista.Plotter(off_screen=False, window_size=SIZE)  # pyvista's default MSAA
     actor = _add(pl, spx, method)
+    actor.mapper.SetMaximumImageSampleDistance(2.0)
     pl.view_vector((1.0, -0.8, 0.5), viewup=(0.0, 0.0, 1.0))
     frames = []
 
     def on_render(window, event):
         mapper = actor.mapper
         frames.append(dict(rate=window.GetDesiredUpdateRate(), error=mapper.GetLastInputError(),
-                           passes=mapper.GetLastPasses(), mapper=pl.mapper))
+                           passes=mapper.GetLastPasses(), mapper=pl.mapper,
+                           distance=mapper.GetLastImageSampleDistance()))
 
     pl.show(auto_close=False, interactive_update=True)
     window, iren = pl.render_window, pl.iren.interactor
@@ -85,13 +91,23 @@ def test_dragging_a_real_window(spx_path, method):
         assert frame["passes"] >= 1 and frame["mapper"] is actor.mapper
         assert image.max() > 50
     assert still_frame["rate"] == still and still_frame["passes"] >= 1
+    assert still_frame["distance"] == 1.0
     assert not np.array_equal(moves[0][1], moves[-1][1])  # the view turned
 
-    # Interactive and still frames are the full picture of their camera.
-    for camera, image in [(c, i) for c, i, _ in moves] + [(still_camera, still_image)]:
+    # Frames at distance 1 are the full picture of their camera, coarser
+    # ones close to it.
+    from tetvolume.images import compare
+    for camera, image, frame in moves + [(still_camera, still_image, still_frame)]:
         off = pyvista.Plotter(off_screen=True, window_size=SIZE)
         _add(off, spx, method)
         off.camera_position = camera
         expected = off.screenshot(return_img=True)
         off.close()
-        assert np.array_equal(image, expected)
+        assert 1.0 <= frame["distance"] <= 2.0
+        if frame["distance"] == 1.0:
+            assert np.array_equal(image, expected)
+        else:
+            psnr = compare(image, expected).psnr
+            print(f"{method}: a frame at image sample distance {frame['distance']:.2f}, "
+                  f"PSNR {psnr:.1f} dB against the full one")
+            assert psnr >= MIN_COARSE_PSNR
