@@ -12,8 +12,11 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
 #include "vtkTetKdTree.h"
 #include "vtkTetPointLocator.h"
+#include "vtkTimerLog.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnstructuredGrid.h"
 
@@ -21,10 +24,12 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <unordered_map>
 
 vtkStandardNewMacro(vtkTetMesh);
@@ -36,53 +41,21 @@ const int vtkTetMesh::FaceVertexIndex[4][3] = { { 1, 2, 3 }, { 0, 3, 2 }, { 0, 1
 
 namespace
 {
-// Open-addressing hash of sorted face triples: expected O(1) per face, no
-// per-face allocation (a std::map of faces is several times slower on 2M faces).
-class FaceTable
+// Calls f(offsets, connectivity) with the cell array's own storage (32- or
+// 64-bit ids): reading it directly needs no vtkIdList per cell, and is
+// thread-safe.
+template <typename F>
+void VisitCells(vtkCellArray* cells, F&& f)
 {
-public:
-  explicit FaceTable(size_t faces)
+  if (cells->IsStorage64Bit())
   {
-    size_t capacity = 16;
-    while (capacity < 2 * faces)
-    {
-      capacity <<= 1;
-    }
-    this->Mask = capacity - 1;
-    this->Slots.assign(capacity, Slot{});
+    f(cells->GetOffsetsArray64()->GetPointer(0), cells->GetConnectivityArray64()->GetPointer(0));
   }
-
-  struct Slot
+  else
   {
-    int Key[3] = { -1, -1, -1 };
-    int First = -1;  // half-face tet * 4 + face
-    int Second = -1; // its partner
-    int Count = 0;
-  };
-
-  Slot& Find(const int key[3])
-  {
-    uint64_t h = static_cast<uint32_t>(key[0]) * 0x9E3779B97F4A7C15ull;
-    h ^= static_cast<uint32_t>(key[1]) * 0xC2B2AE3D27D4EB4Full + (h << 6) + (h >> 2);
-    h ^= static_cast<uint32_t>(key[2]) * 0x165667B19E3779F9ull + (h << 6) + (h >> 2);
-    size_t i = static_cast<size_t>(h ^ (h >> 29)) & this->Mask;
-    for (;;)
-    {
-      Slot& s = this->Slots[i];
-      if (s.Count == 0 ||
-        (s.Key[0] == key[0] && s.Key[1] == key[1] && s.Key[2] == key[2]))
-      {
-        return s;
-      }
-      i = (i + 1) & this->Mask;
-    }
+    f(cells->GetOffsetsArray32()->GetPointer(0), cells->GetConnectivityArray32()->GetPointer(0));
   }
-
-  std::vector<Slot> Slots;
-
-private:
-  size_t Mask = 0;
-};
+}
 
 // The point `id` of a flat x, y, z array.
 glm::dvec3 PointOf(const std::vector<double>& points, int id)
@@ -122,6 +95,37 @@ int VolumeCellSize(int type)
     default:
       return 0;
   }
+}
+
+// Whether every cell of the grid is a tet with four point ids in range.
+bool IsValidTetGrid(vtkUnstructuredGrid* ug)
+{
+  const vtkIdType numCells = ug->GetNumberOfCells();
+  const vtkIdType numPoints = ug->GetNumberOfPoints();
+  if (ug->GetCellTypesArray()->GetNumberOfValues() < numCells)
+  {
+    return false;
+  }
+  const unsigned char* types = ug->GetCellTypesArray()->GetPointer(0);
+  std::atomic<bool> valid(true);
+  VisitCells(ug->GetCells(), [&](const auto* offsets, const auto* ids) {
+    vtkSMPTools::For(0, numCells, [&](vtkIdType begin, vtkIdType end) {
+      bool ok = valid.load(std::memory_order_relaxed);
+      for (vtkIdType c = begin; c < end && ok; ++c)
+      {
+        ok = types[c] == VTK_TETRA && offsets[c + 1] - offsets[c] == 4;
+        for (auto k = offsets[c]; k < offsets[c] + 4 && ok; ++k)
+        {
+          ok = ids[k] >= 0 && ids[k] < numPoints;
+        }
+      }
+      if (!ok)
+      {
+        valid = false;
+      }
+    });
+  });
+  return valid;
 }
 
 void SortThree(int k[3])
@@ -194,6 +198,8 @@ std::array<int, 3> vtkTetMesh::GetFaceVertices(vtkIdType t, int f) const
 //------------------------------------------------------------------------------
 bool vtkTetMesh::Build(vtkDataSet* input)
 {
+  ++this->NumberOfBuilds;
+  std::fill(this->StageSeconds, this->StageSeconds + NUMBER_OF_STAGES, 0.0);
   this->LastError.clear();
   this->NumberOfInputCells = this->NumberOfSplitCells = this->NumberOfIgnoredCells = 0;
   this->NumberOfGhostTets = 0;
@@ -222,18 +228,27 @@ bool vtkTetMesh::Build(vtkDataSet* input)
   }
   this->NumberOfInputCells = input->GetNumberOfCells();
 
+  double clock = vtkTimerLog::GetUniversalTime();
+  auto stageDone = [this, &clock](int stage) {
+    const double now = vtkTimerLog::GetUniversalTime();
+    this->StageSeconds[stage] = now - clock;
+    clock = now;
+  };
   if (!this->PrepareGrid(input))
   {
     return false;
   }
+  stageDone(PREPARE_GRID);
   vtkUnstructuredGrid* grid = this->PreparedGrid;
   if (grid->GetNumberOfPoints() == 0 || grid->GetNumberOfCells() == 0)
   {
     return this->Fail("the input has no 3D cells");
   }
   this->ReadPoints();
+  stageDone(READ_POINTS);
   this->ReportProgress(0.5);
   this->GatherTets();
+  stageDone(GATHER_TETS);
   if (this->Tets.empty())
   {
     return this->Fail("the input has no tetrahedra of non-zero volume");
@@ -241,8 +256,10 @@ bool vtkTetMesh::Build(vtkDataSet* input)
 
   this->ReportProgress(0.7);
   this->BuildAdjacency();
+  stageDone(ADJACENCY);
   this->ReportProgress(0.9);
   this->FindHullFaces();
+  stageDone(HULL_FACES);
   this->ReportProgress(1.0);
   this->Modified();
   return true;
@@ -255,6 +272,11 @@ bool vtkTetMesh::PrepareGrid(vtkDataSet* input)
   // of an unstructured grid are checked first (point ids in range, the
   // right count for their type), since VTK's filters trust them blindly.
   vtkUnstructuredGrid* ug = vtkUnstructuredGrid::SafeDownCast(input);
+  if (ug && ug->GetCells() && ug->GetCellTypesArray() && IsValidTetGrid(ug))
+  {
+    this->PreparedGrid = ug; // the common case, checked in parallel without copies
+    return true;
+  }
   if (ug)
   {
     const vtkIdType numInputPoints = ug->GetNumberOfPoints();
@@ -348,16 +370,15 @@ void vtkTetMesh::ReadPoints()
   vtkUnstructuredGrid* grid = this->PreparedGrid;
   const vtkIdType numPoints = grid->GetNumberOfPoints();
   this->Points.resize(3 * numPoints);
-  for (vtkIdType p = 0; p < numPoints; ++p)
-  {
-    grid->GetPoint(p, &this->Points[3 * p]);
-  }
-
+  vtkDataArray* coords = grid->GetPoints()->GetData();
+  vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType p = begin; p < end; ++p)
+    {
+      coords->GetTuple(p, &this->Points[3 * p]);
+    }
+  });
   this->PointMap.resize(numPoints);
-  for (vtkIdType p = 0; p < numPoints; ++p)
-  {
-    this->PointMap[p] = static_cast<int>(p);
-  }
+  std::iota(this->PointMap.begin(), this->PointMap.end(), 0);
   if (this->MergeDuplicatePoints)
   {
     // Exact coordinate matches only: merging by tolerance would change the
@@ -396,140 +417,241 @@ void vtkTetMesh::GatherTets()
 {
   vtkUnstructuredGrid* grid = this->PreparedGrid;
   const vtkIdType numPoints = grid->GetNumberOfPoints();
-  // Tets: validate, orient, drop degenerate ones.
   const vtkIdType numCells = grid->GetNumberOfCells();
-  this->Tets.clear();
-  this->Tets.reserve(numCells);
-  this->TetCells.clear();
-  this->TetCells.reserve(numCells);
-  for (int i = 0; i < 3; ++i)
-  {
-    this->Bounds[2 * i] = std::numeric_limits<double>::max();
-    this->Bounds[2 * i + 1] = -std::numeric_limits<double>::max();
-  }
-  vtkCellArray* cells = grid->GetCells();
-  vtkNew<vtkIdList> ids;
+  const unsigned char* types = grid->GetCellTypesArray()->GetPointer(0);
   // Ghost cells (a distributed mesh's copies of its neighbours' cells, or
   // blanked ones) belong to another piece or to none: counting them would
   // integrate them twice where pieces are composited.
-  vtkUnsignedCharArray* ghosts = grid->GetCellGhostArray();
+  vtkUnsignedCharArray* ghostArray = grid->GetCellGhostArray();
+  const unsigned char* ghosts = ghostArray ? ghostArray->GetPointer(0) : nullptr;
   const unsigned char ghostMask =
     vtkDataSetAttributes::DUPLICATECELL | vtkDataSetAttributes::HIDDENCELL;
+
+  // Each cell's oriented tet, in its own slot (in parallel), or a first id
+  // of -1 where it is dropped; the slots left empty are closed up after.
+  struct Tally
+  {
+    vtkIdType Ignored = 0, Ghost = 0, Invalid = 0, Degenerate = 0, Inverted = 0, Dropped = 0;
+    glm::dvec3 Lo = glm::dvec3(std::numeric_limits<double>::max());
+    glm::dvec3 Hi = glm::dvec3(-std::numeric_limits<double>::max());
+  };
+  vtkSMPThreadLocal<Tally> tallies;
+  this->Tets.resize(numCells);
+  const bool dropDegenerate = this->DropDegenerateTets;
+  VisitCells(grid->GetCells(), [&](const auto* offsets, const auto* ids) {
+    vtkSMPTools::For(0, numCells, [&](vtkIdType begin, vtkIdType end) {
+      Tally& tally = tallies.Local();
+      for (vtkIdType c = begin; c < end; ++c)
+      {
+        std::array<int, 4>& tet = this->Tets[c];
+        tet[0] = -1;
+        ++tally.Dropped;
+        if (types[c] != VTK_TETRA)
+        {
+          ++tally.Ignored;
+          continue;
+        }
+        if (ghosts && (ghosts[c] & ghostMask))
+        {
+          ++tally.Ghost;
+          continue;
+        }
+        if (offsets[c + 1] - offsets[c] != 4)
+        {
+          ++tally.Invalid;
+          continue;
+        }
+        std::array<int, 4> v4;
+        bool valid = true;
+        for (int k = 0; k < 4 && valid; ++k)
+        {
+          const auto id = ids[offsets[c] + k];
+          valid = id >= 0 && id < numPoints;
+          v4[k] = valid ? this->PointMap[id] : -1;
+        }
+        glm::dvec3 v[4];
+        for (int k = 0; k < 4 && valid; ++k)
+        {
+          v[k] = PointOf(this->Points, v4[k]);
+          valid = std::isfinite(v[k].x) && std::isfinite(v[k].y) && std::isfinite(v[k].z);
+        }
+        if (!valid)
+        {
+          ++tally.Invalid;
+          continue;
+        }
+        const double det = glm::dot(v[1] - v[0], glm::cross(v[2] - v[0], v[3] - v[0]));
+        const bool repeated = v4[0] == v4[1] || v4[0] == v4[2] || v4[0] == v4[3] ||
+          v4[1] == v4[2] || v4[1] == v4[3] || v4[2] == v4[3];
+        if (repeated || det == 0.0 || !std::isfinite(det))
+        {
+          ++tally.Degenerate;
+          if (dropDegenerate || repeated)
+          {
+            continue;
+          }
+        }
+        if (det < 0.0)
+        {
+          std::swap(v4[2], v4[3]);
+          ++tally.Inverted;
+        }
+        for (int k = 0; k < 4; ++k)
+        {
+          tally.Lo = glm::min(tally.Lo, v[k]);
+          tally.Hi = glm::max(tally.Hi, v[k]);
+        }
+        tet = v4;
+        --tally.Dropped;
+      }
+    });
+  });
+  glm::dvec3 lo(std::numeric_limits<double>::max());
+  glm::dvec3 hi(-std::numeric_limits<double>::max());
+  vtkIdType dropped = 0;
+  for (const Tally& tally : tallies)
+  {
+    this->NumberOfIgnoredCells += tally.Ignored;
+    this->NumberOfGhostTets += tally.Ghost;
+    this->NumberOfInvalidTets += tally.Invalid;
+    this->NumberOfDegenerateTets += tally.Degenerate;
+    this->NumberOfInvertedTets += tally.Inverted;
+    dropped += tally.Dropped;
+    lo = glm::min(lo, tally.Lo);
+    hi = glm::max(hi, tally.Hi);
+  }
+  for (int i = 0; i < 3; ++i)
+  {
+    this->Bounds[2 * i] = lo[i];
+    this->Bounds[2 * i + 1] = hi[i];
+  }
+  this->TetCells.resize(static_cast<size_t>(numCells - dropped));
+  if (dropped == 0)
+  {
+    std::iota(this->TetCells.begin(), this->TetCells.end(), vtkIdType(0));
+    return;
+  }
+  size_t kept = 0;
   for (vtkIdType c = 0; c < numCells; ++c)
   {
-    if (grid->GetCellType(c) != VTK_TETRA)
+    if (this->Tets[c][0] >= 0)
     {
-      ++this->NumberOfIgnoredCells;
-      continue;
+      this->Tets[kept] = this->Tets[c];
+      this->TetCells[kept++] = c;
     }
-    if (ghosts && (ghosts->GetValue(c) & ghostMask))
-    {
-      ++this->NumberOfGhostTets;
-      continue;
-    }
-    cells->GetCellAtId(c, ids);
-    if (ids->GetNumberOfIds() != 4)
-    {
-      ++this->NumberOfInvalidTets;
-      continue;
-    }
-    std::array<int, 4> tet;
-    bool valid = true;
-    for (int k = 0; k < 4; ++k)
-    {
-      const vtkIdType id = ids->GetId(k);
-      valid = valid && id >= 0 && id < numPoints;
-      tet[k] = valid ? this->PointMap[id] : -1;
-    }
-    glm::dvec3 v[4];
-    for (int k = 0; k < 4 && valid; ++k)
-    {
-      v[k] = glm::dvec3(
-        this->Points[3 * tet[k]], this->Points[3 * tet[k] + 1], this->Points[3 * tet[k] + 2]);
-      valid = std::isfinite(v[k].x) && std::isfinite(v[k].y) && std::isfinite(v[k].z);
-    }
-    if (!valid)
-    {
-      ++this->NumberOfInvalidTets;
-      continue;
-    }
-    const double det = glm::dot(v[1] - v[0], glm::cross(v[2] - v[0], v[3] - v[0]));
-    const bool repeated = tet[0] == tet[1] || tet[0] == tet[2] || tet[0] == tet[3] ||
-      tet[1] == tet[2] || tet[1] == tet[3] || tet[2] == tet[3];
-    if (repeated || det == 0.0 || !std::isfinite(det))
-    {
-      ++this->NumberOfDegenerateTets;
-      if (this->DropDegenerateTets || repeated)
-      {
-        continue;
-      }
-    }
-    if (det < 0.0)
-    {
-      std::swap(tet[2], tet[3]);
-      ++this->NumberOfInvertedTets;
-    }
-    for (int k = 0; k < 4; ++k)
-    {
-      for (int i = 0; i < 3; ++i)
-      {
-        this->Bounds[2 * i] = std::min(this->Bounds[2 * i], v[k][i]);
-        this->Bounds[2 * i + 1] = std::max(this->Bounds[2 * i + 1], v[k][i]);
-      }
-    }
-    this->Tets.push_back(tet);
-    this->TetCells.push_back(c);
   }
+  this->Tets.resize(kept);
+  this->Tets.shrink_to_fit();
 }
 
 //------------------------------------------------------------------------------
 void vtkTetMesh::BuildAdjacency()
 {
-  const size_t numTets = this->Tets.size();
+  // Each half-face (tet * 4 + face) goes into the bucket of its smallest
+  // vertex; within a bucket, half-faces with the same other two vertices
+  // are one face.  Buckets are small (a vertex's tets), independent of each
+  // other and sorted in parallel: O(n) memory of 4 ints per tet, no hashing.
+  const int numTets = static_cast<int>(this->Tets.size());
+  const int numPoints = static_cast<int>(this->GetNumberOfPoints());
   this->Neighbors.assign(numTets, { -1, -1, -1, -1 });
-  FaceTable table(4 * numTets);
-  for (size_t t = 0; t < numTets; ++t)
-  {
-    for (int f = 0; f < 4; ++f)
+  // A tet's three faces without its smallest vertex start at it; the one
+  // opposite it at its second smallest.
+  auto lowestTwo = [](const std::array<int, 4>& v, int& first, int& second) {
+    first = 0;
+    for (int k = 1; k < 4; ++k)
     {
-      int key[3] = { this->Tets[t][FaceVertexIndex[f][0]], this->Tets[t][FaceVertexIndex[f][1]],
-        this->Tets[t][FaceVertexIndex[f][2]] };
-      SortThree(key);
-      FaceTable::Slot& s = table.Find(key);
-      const int halfFace = static_cast<int>(4 * t + f);
-      if (s.Count == 0)
+      first = v[k] < v[first] ? k : first;
+    }
+    second = first == 0 ? 1 : 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      second = k != first && v[k] < v[second] ? k : second;
+    }
+  };
+  std::vector<int> start(static_cast<size_t>(numPoints) + 1, 0);
+  for (const std::array<int, 4>& v : this->Tets)
+  {
+    int first, second;
+    lowestTwo(v, first, second);
+    start[v[first] + 1] += 3;
+    start[v[second] + 1] += 1;
+  }
+  std::partial_sum(start.begin(), start.end(), start.begin());
+  std::vector<int> halfFaces(static_cast<size_t>(4) * numTets);
+  {
+    std::vector<int> next(start.begin(), start.end() - 1);
+    for (int t = 0; t < numTets; ++t)
+    {
+      const std::array<int, 4>& v = this->Tets[t];
+      int first, second;
+      lowestTwo(v, first, second);
+      for (int f = 0; f < 4; ++f)
       {
-        std::copy(key, key + 3, s.Key);
-        s.First = halfFace;
+        halfFaces[next[v[f == first ? second : first]]++] = 4 * t + f;
       }
-      else if (s.Count == 1)
-      {
-        s.Second = halfFace;
-      }
-      ++s.Count;
     }
   }
+  struct Entry
+  {
+    int B, C, HalfFace;
+    bool operator<(const Entry& o) const
+    {
+      return B != o.B ? B < o.B : (C != o.C ? C < o.C : HalfFace < o.HalfFace);
+    }
+  };
+  vtkSMPThreadLocal<std::vector<Entry>> scratch;
+  vtkSMPThreadLocal<vtkIdType> nonManifold(0);
+  vtkSMPTools::For(0, numPoints, [&](vtkIdType begin, vtkIdType end) {
+    std::vector<Entry>& entries = scratch.Local();
+    vtkIdType& count = nonManifold.Local();
+    for (vtkIdType m = begin; m < end; ++m)
+    {
+      entries.clear();
+      for (int i = start[m]; i < start[m + 1]; ++i)
+      {
+        const int h = halfFaces[i];
+        const std::array<int, 4>& v = this->Tets[h / 4];
+        int key[3] = { v[FaceVertexIndex[h % 4][0]], v[FaceVertexIndex[h % 4][1]],
+          v[FaceVertexIndex[h % 4][2]] };
+        SortThree(key);
+        entries.push_back({ key[1], key[2], h });
+      }
+      std::sort(entries.begin(), entries.end());
+      for (size_t i = 0; i < entries.size();)
+      {
+        size_t j = i + 1;
+        while (j < entries.size() && entries[j].B == entries[i].B && entries[j].C == entries[i].C)
+        {
+          ++j;
+        }
+        if (j - i == 2)
+        {
+          const int h0 = entries[i].HalfFace;
+          const int h1 = entries[i + 1].HalfFace;
+          this->Neighbors[h0 / 4][h0 % 4] = h1 / 4;
+          this->Neighbors[h1 / 4][h1 % 4] = h0 / 4;
+        }
+        else if (j - i > 2)
+        {
+          ++count; // non-manifold: each tet keeps it as a boundary face
+        }
+        i = j;
+      }
+    }
+  });
+  for (vtkIdType count : nonManifold)
+  {
+    this->NumberOfNonManifoldFaces += count;
+  }
+  // Boundary faces in tet order, so the list does not depend on the buckets.
   this->BoundaryFaces.clear();
-  for (const FaceTable::Slot& s : table.Slots)
-  {
-    if (s.Count == 2)
-    {
-      this->Neighbors[s.First / 4][s.First % 4] = s.Second / 4;
-      this->Neighbors[s.Second / 4][s.Second % 4] = s.First / 4;
-    }
-    else if (s.Count > 2)
-    {
-      ++this->NumberOfNonManifoldFaces;
-    }
-  }
-  // Boundary faces in tet order, so the list does not depend on the hash.
-  for (size_t t = 0; t < numTets; ++t)
+  for (int t = 0; t < numTets; ++t)
   {
     for (int f = 0; f < 4; ++f)
     {
       if (this->Neighbors[t][f] < 0)
       {
-        this->BoundaryFaces.push_back(static_cast<int>(4 * t + f));
+        this->BoundaryFaces.push_back(4 * t + f);
       }
     }
   }
@@ -545,24 +667,31 @@ void vtkTetMesh::FindHullFaces()
   // Only boundary vertices are tested below, which holds when the tets do
   // not fold over each other: across every interior face, the neighbour's
   // far vertex lies in front of the face.  A folded mesh gets no hull faces.
-  for (size_t t = 0; t < this->Tets.size(); ++t)
-  {
-    for (int f = 0; f < 4; ++f)
+  std::atomic<bool> folded(false);
+  vtkSMPTools::For(0, this->GetNumberOfTets(), [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType t = begin; t < end && !folded.load(std::memory_order_relaxed); ++t)
     {
-      const int n = this->Neighbors[t][f];
-      if (n <= static_cast<int>(t))
+      for (int f = 0; f < 4; ++f)
       {
-        continue;
-      }
-      const std::array<int, 3> fv = this->GetFaceVertices(static_cast<vtkIdType>(t), f);
-      const auto& nv = this->Tets[n];
-      const int far = nv[0] ^ nv[1] ^ nv[2] ^ nv[3] ^ fv[0] ^ fv[1] ^ fv[2];
-      const glm::dvec3 a = point(fv[0]);
-      if (!(glm::dot(glm::cross(point(fv[1]) - a, point(fv[2]) - a), point(far) - a) > 0.0))
-      {
-        return;
+        const int n = this->Neighbors[t][f];
+        if (n <= static_cast<int>(t))
+        {
+          continue;
+        }
+        const std::array<int, 3> fv = this->GetFaceVertices(t, f);
+        const auto& nv = this->Tets[n];
+        const int far = nv[0] ^ nv[1] ^ nv[2] ^ nv[3] ^ fv[0] ^ fv[1] ^ fv[2];
+        const glm::dvec3 a = point(fv[0]);
+        if (!(glm::dot(glm::cross(point(fv[1]) - a, point(fv[2]) - a), point(far) - a) > 0.0))
+        {
+          folded = true;
+        }
       }
     }
+  });
+  if (folded)
+  {
+    return;
   }
   // The hull's vertices are boundary vertices: only those are tested, in a
   // kd-tree whose nodes are skipped whole when their box lies behind the

@@ -148,6 +148,29 @@ public:
   vtkIdType GetNumberOfHullFaces() const { return this->NumberOfHullFaces; }
   ///@}
 
+  /** Build's stages, for GetStageSeconds(). */
+  enum Stages
+  {
+    PREPARE_GRID = 0, // valid volume cells, split into tets
+    READ_POINTS,      // coordinates, duplicate points merged
+    GATHER_TETS,      // oriented, degenerate and ghost tets dropped
+    ADJACENCY,        // neighbours and boundary faces
+    HULL_FACES,       // boundary faces on the convex hull
+    NUMBER_OF_STAGES
+  };
+
+  /** Wall-clock seconds the last Build() spent in a stage. */
+  double GetStageSeconds(int stage) const
+  {
+    return stage >= 0 && stage < NUMBER_OF_STAGES ? this->StageSeconds[stage] : 0.0;
+  }
+
+  /**
+   * How many times Build() ran on this object: a time series whose scalars
+   * alone change must not rebuild the mesh.
+   */
+  int GetNumberOfBuilds() const { return this->NumberOfBuilds; }
+
   /** Bounds of the points used by tets: xmin xmax ymin ymax zmin zmax. */
   const double* GetBounds() const { return this->Bounds; }
 
@@ -208,6 +231,8 @@ protected:
   vtkIdType NumberOfNonManifoldFaces = 0;
   vtkIdType NumberOfMergedPoints = 0;
   vtkIdType NumberOfHullFaces = 0;
+  double StageSeconds[NUMBER_OF_STAGES] = {};
+  int NumberOfBuilds = 0;
 
 private:
   vtkTetMesh(const vtkTetMesh&) = delete;

@@ -3,6 +3,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkSMPTools.h"
 #include "vtkShaderProgram.h"
 #include "vtkTetBufferTexture.h"
 #include "vtkTetMesh.h"
@@ -94,15 +95,17 @@ bool vtkTetMeshBuffers::UploadPoints(
   const std::vector<double>& pts = mesh->GetPoints();
   const size_t numPoints = pts.size() / 3;
   std::vector<float> points(4 * numPoints);
-  for (size_t i = 0; i < numPoints; ++i)
-  {
-    for (int k = 0; k < 3; ++k)
+  vtkSMPTools::For(0, numPoints, [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i)
     {
-      const double v = (pts[3 * i + k] - this->Center[k]) / this->Scale;
-      points[4 * i + k] = std::isfinite(v) ? static_cast<float>(v) : 0.0f;
+      for (int k = 0; k < 3; ++k)
+      {
+        const double v = (pts[3 * i + k] - this->Center[k]) / this->Scale;
+        points[4 * i + k] = std::isfinite(v) ? static_cast<float>(v) : 0.0f;
+      }
+      points[4 * i + 3] = pointScalars && i < pointScalars->size() ? (*pointScalars)[i] : 0.0f;
     }
-    points[4 * i + 3] = pointScalars && i < pointScalars->size() ? (*pointScalars)[i] : 0.0f;
-  }
+  });
   if (!this->Points->Upload(context, points.data(), numPoints, vtkTetBufferTexture::RGBA32F))
   {
     this->LastError = std::string("the mesh's points ") + this->Points->GetLastError();
@@ -197,38 +200,41 @@ bool vtkTetMeshBuffers::UploadTopology(
   std::vector<uint32_t> packed(static_cast<size_t>(words) * numTets, 0u);
   std::vector<int> xors(words ? 0 : numTets);
   std::vector<std::array<int, 4>> wide(words ? 0 : numTets);
-  for (size_t t = 0; t < numTets; ++t)
-  {
-    const auto& v = tets[t];
-    const int x = v[0] ^ v[1] ^ v[2] ^ v[3];
-    // Slot k holds the neighbour opposite the k-th smallest vertex id,
-    // which the shader finds by ranking the four ids it knows.
-    std::array<int, 4> order = { 0, 1, 2, 3 };
-    std::sort(order.begin(), order.end(), [&v](int i, int j) { return v[i] < v[j]; });
-    uint32_t* w = words ? packed.data() + static_cast<size_t>(words) * t : nullptr;
-    for (int k = 0; k < 4; ++k)
+  const int xorBits = this->XorBits;
+  vtkSMPTools::For(0, numTets, [&](size_t begin, size_t end) {
+    for (size_t t = begin; t < end; ++t)
     {
-      const int n = nbrs[t][order[k]] >= 0 ? nbrs[t][order[k]]
-                                            : ((hullSides[t] >> order[k]) & 1 ? -2 : -1);
+      const auto& v = tets[t];
+      const int x = v[0] ^ v[1] ^ v[2] ^ v[3];
+      // Slot k holds the neighbour opposite the k-th smallest vertex id,
+      // which the shader finds by ranking the four ids it knows.
+      std::array<int, 4> order = { 0, 1, 2, 3 };
+      std::sort(order.begin(), order.end(), [&v](int i, int j) { return v[i] < v[j]; });
+      uint32_t* w = words ? packed.data() + static_cast<size_t>(words) * t : nullptr;
+      for (int k = 0; k < 4; ++k)
+      {
+        const int n = nbrs[t][order[k]] >= 0 ? nbrs[t][order[k]]
+                                              : ((hullSides[t] >> order[k]) & 1 ? -2 : -1);
+        if (w)
+        {
+          const uint32_t code = n >= 0 ? static_cast<uint32_t>(n) : (1u << nb) + n;
+          PutBits(w, k * nb, nb, code);
+        }
+        else
+        {
+          wide[t][k] = n;
+        }
+      }
       if (w)
       {
-        const uint32_t code = n >= 0 ? static_cast<uint32_t>(n) : (1u << nb) + n;
-        PutBits(w, k * nb, nb, code);
+        PutBits(w, 4 * nb, xorBits, static_cast<uint32_t>(x));
       }
       else
       {
-        wide[t][k] = n;
+        xors[t] = x;
       }
     }
-    if (w)
-    {
-      PutBits(w, 4 * nb, this->XorBits, static_cast<uint32_t>(x));
-    }
-    else
-    {
-      xors[t] = x;
-    }
-  }
+  });
   if (words)
   {
     this->TetXor->ReleaseGraphicsResources(context);
@@ -261,13 +267,15 @@ bool vtkTetMeshBuffers::UploadVertexIds(
   if (this->VertexBits)
   {
     std::vector<uint32_t> packed(3 * numTets, 0u);
-    for (size_t t = 0; t < numTets; ++t)
-    {
-      for (int k = 0; k < 4; ++k)
+    vtkSMPTools::For(0, numTets, [&](size_t begin, size_t end) {
+      for (size_t t = begin; t < end; ++t)
       {
-        PutBits(packed.data() + 3 * t, k * vb, vb, static_cast<uint32_t>(tets[t][k]));
+        for (int k = 0; k < 4; ++k)
+        {
+          PutBits(packed.data() + 3 * t, k * vb, vb, static_cast<uint32_t>(tets[t][k]));
+        }
       }
-    }
+    });
     uploaded =
       this->Vertices->Upload(context, packed.data(), numTets, vtkTetBufferTexture::RGB32I);
   }

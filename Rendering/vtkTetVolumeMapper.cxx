@@ -301,6 +301,7 @@ void vtkTetVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   this->LastBytesUploaded = this->Buffers->GetLastUploadBytes();
+  this->LastPrepareMilliseconds = 1000.0 * (vtkTimerLog::GetUniversalTime() - start);
   if (!this->Table->Update(context) || !this->TransferFunction->Upload(context))
   {
     return;

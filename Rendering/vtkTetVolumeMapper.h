@@ -109,6 +109,8 @@ public:
   vtkGetMacro(LastPasses, int);
   vtkGetMacro(LastFrameMilliseconds, double);
   vtkGetMacro(LastBytesUploaded, vtkIdType);
+  /** Of LastFrameMilliseconds: mesh preparation, scalars and uploads. */
+  vtkGetMacro(LastPrepareMilliseconds, double);
   ///@}
 
   ///@{
@@ -208,6 +210,7 @@ protected:
   vtkIdType LastTetsVisited = 0;
   int LastPasses = 0;
   double LastFrameMilliseconds = 0.0;
+  double LastPrepareMilliseconds = 0.0;
   vtkIdType LastBytesUploaded = 0;
 
 private:
