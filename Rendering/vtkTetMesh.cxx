@@ -208,6 +208,7 @@ bool vtkTetMesh::Build(vtkDataSet* input)
   this->Points.clear();
   this->PointMap.clear();
   this->PreparedGrid = nullptr;
+  this->SplitInput = nullptr;
 
   if (!input)
   {
@@ -261,7 +262,39 @@ bool vtkTetMesh::Build(vtkDataSet* input)
   this->FindHullFaces();
   stageDone(HULL_FACES);
   this->ReportProgress(1.0);
+  if (grid != input)
+  {
+    this->SplitInput = input;
+    this->SplitCellDataTime = input->GetCellData()->GetMTime();
+    // The same points in the same order (vtkDataSetTriangleFilter stores
+    // them as float).
+    this->SplitKeptPoints = grid->GetNumberOfPoints() == input->GetNumberOfPoints();
+    const bool asFloat = grid->GetPoints()->GetDataType() == VTK_FLOAT;
+    for (vtkIdType p = 0; p < input->GetNumberOfPoints() && this->SplitKeptPoints; ++p)
+    {
+      double x[3];
+      input->GetPoint(p, x);
+      for (int i = 0; i < 3; ++i)
+      {
+        const double stored = asFloat ? static_cast<float>(x[i]) : x[i];
+        this->SplitKeptPoints = this->SplitKeptPoints && stored == this->Points[3 * p + i];
+      }
+    }
+  }
   this->Modified();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkTetMesh::UpdatePointData(vtkDataSet* input)
+{
+  if (!input || input != this->SplitInput || !this->SplitKeptPoints || !this->PreparedGrid ||
+    input->GetCellData()->GetMTime() != this->SplitCellDataTime ||
+    input->GetNumberOfPoints() != this->PreparedGrid->GetNumberOfPoints())
+  {
+    return false;
+  }
+  this->PreparedGrid->GetPointData()->ShallowCopy(input->GetPointData());
   return true;
 }
 

@@ -82,6 +82,15 @@ public:
   bool Build(vtkDataSet* input);
 
   /**
+   * For a time series on an input that had to be split (or cleaned): take
+   * the input's new point data into the prepared grid without rebuilding.
+   * Possible where the prepared grid kept the input's points as they were
+   * (same ids and coordinates) and the input's cell data has not changed
+   * since the Build(); false where a Build() is needed.
+   */
+  bool UpdatePointData(vtkDataSet* input);
+
+  /**
    * The reason the last Build() failed, empty after a success.
    */
   const std::string& GetLastError() const { return this->LastError; }
@@ -231,6 +240,11 @@ protected:
   vtkIdType NumberOfNonManifoldFaces = 0;
   vtkIdType NumberOfMergedPoints = 0;
   vtkIdType NumberOfHullFaces = 0;
+  // For UpdatePointData(): the split input, whether its points are the
+  // prepared grid's, and its cell data's time.
+  vtkDataSet* SplitInput = nullptr;
+  bool SplitKeptPoints = false;
+  vtkMTimeType SplitCellDataTime = 0;
   double StageSeconds[NUMBER_OF_STAGES] = {};
   int NumberOfBuilds = 0;
 

@@ -233,9 +233,12 @@ bool vtkTetVolumeMapper::PrepareInput(vtkVolume* vol)
     }
   }
   const vtkMTimeType dataTime = input->GetMTime();
+  // A split input's new point data (a time step) reaches the split without
+  // a rebuild where its points stayed as they were (vtkTetMesh::UpdatePointData).
   const bool split = this->MeshValid && this->Mesh->GetPreparedGrid() != input;
   if (input != this->LastInput || geometryTime != this->LastGeometryTime ||
-    this->MergeDuplicatePoints != this->LastMerge || (split && dataTime != this->LastDataTime))
+    this->MergeDuplicatePoints != this->LastMerge ||
+    (split && dataTime != this->LastDataTime && !this->Mesh->UpdatePointData(input)))
   {
     this->Mesh->SetMergeDuplicatePoints(this->MergeDuplicatePoints);
     this->MeshValid = this->Mesh->Build(input);

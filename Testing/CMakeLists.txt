@@ -25,6 +25,7 @@ set(tetvolume_cxx_tests
   TestTetHeadlessRenderWindow
 
   TestGPUCellProjectionWatertight
+  TestTetVolumeTimeSeries
   )
 set(tetvolume_test_sources)
 foreach (test IN LISTS tetvolume_cxx_tests)
@@ -56,7 +57,7 @@ foreach (test IN LISTS tetvolume_cxx_tests)
     COMMAND TetVolumeCxxTests ${test}
       -D "${TETVOLUME_DATA_DIR}" -V "${TETVOLUME_BASELINE_DIR}/${test}.png"
       -T "${TETVOLUME_TEMP_DIR}" ${${test}_ARGS})
-  if (test MATCHES "GPU|Hostile|Headless")
+  if (test MATCHES "GPU|Hostile|Headless|TimeSeries")
     set(labels "cxx;gl")
   else ()
     set(labels "cxx")
