@@ -6,9 +6,11 @@
 #include "vtkSMPTools.h"
 #include "vtkShaderProgram.h"
 #include "vtkTetBufferTexture.h"
+#include "vtkTetGLUtilities.h"
 #include "vtkTetMesh.h"
 #include "vtkTetScalarMerge.h"
 #include "vtkTetSharedConstants.h"
+#include "vtk_glew.h"
 
 #include <algorithm>
 #include <array>
@@ -34,6 +36,42 @@ int BitsFor(vtkIdType values)
     ++bits;
   }
   return bits;
+}
+
+// Uploads `texels` texels of `format` into `buffer` a chunk at a time:
+// fill(first, count, words) writes texels first .. first + count - 1 into
+// zeroed 32-bit words.  The CPU then holds one chunk, not a second copy of
+// a buffer that on a 20-million-tet mesh is 250 MB (the GL keeps its own).
+template <typename Fill>
+bool UploadInChunks(vtkOpenGLRenderWindow* context, vtkTetBufferTexture* buffer, size_t texels,
+  int format, Fill fill)
+{
+  if (!buffer->Upload(context, nullptr, texels, format))
+  {
+    return false;
+  }
+  const size_t texelBytes = vtkTetBufferTexture::GetTexelBytes(format);
+  const size_t chunk = std::min<size_t>(texels, size_t(1) << 18);
+  std::vector<uint32_t> words(chunk * texelBytes / 4);
+  vtkTetGLUtilities::DrainErrors();
+  glBindBuffer(GL_TEXTURE_BUFFER, buffer->GetBufferHandle());
+  for (size_t first = 0; first < texels; first += chunk)
+  {
+    const size_t count = std::min(chunk, texels - first);
+    std::fill(words.begin(), words.end(), 0u);
+    vtkSMPTools::For(0, count, [&](size_t begin, size_t end) {
+      fill(first + begin, end - begin, words.data() + begin * texelBytes / 4);
+    });
+    glBufferSubData(GL_TEXTURE_BUFFER, static_cast<GLintptr>(first * texelBytes),
+      static_cast<GLsizeiptr>(count * texelBytes), words.data());
+  }
+  glBindBuffer(GL_TEXTURE_BUFFER, 0);
+  if (glGetError() != GL_NO_ERROR)
+  {
+    buffer->ReleaseGraphicsResources(context);
+    return false;
+  }
+  return true;
 }
 
 // Writes the low `count` bits of `value` at bit `first` of a little-endian
@@ -94,22 +132,22 @@ bool vtkTetMeshBuffers::UploadPoints(
 {
   const std::vector<double>& pts = mesh->GetPoints();
   const size_t numPoints = pts.size() / 3;
-  std::vector<float> points(4 * numPoints);
-  vtkSMPTools::For(0, numPoints, [&](size_t begin, size_t end) {
-    for (size_t i = begin; i < end; ++i)
+  auto fill = [&](size_t first, size_t count, uint32_t* words) {
+    float* points = reinterpret_cast<float*>(words);
+    for (size_t j = 0; j < count; ++j)
     {
+      const size_t i = first + j;
       for (int k = 0; k < 3; ++k)
       {
         const double v = (pts[3 * i + k] - this->Center[k]) / this->Scale;
-        points[4 * i + k] = std::isfinite(v) ? static_cast<float>(v) : 0.0f;
+        points[4 * j + k] = std::isfinite(v) ? static_cast<float>(v) : 0.0f;
       }
-      points[4 * i + 3] = pointScalars && i < pointScalars->size() ? (*pointScalars)[i] : 0.0f;
+      points[4 * j + 3] = pointScalars && i < pointScalars->size() ? (*pointScalars)[i] : 0.0f;
     }
-  });
-  if (!this->Points->Upload(context, points.data(), numPoints, vtkTetBufferTexture::RGBA32F))
+  };
+  if (!UploadInChunks(context, this->Points, numPoints, vtkTetBufferTexture::RGBA32F, fill))
   {
-    this->LastError = std::string("the mesh's points ") + this->Points->GetLastError();
-    return false;
+    return this->Fail("points", this->Points);
   }
   this->LastUploadBytes += this->Points->GetBytes();
   return true;
@@ -156,7 +194,9 @@ bool vtkTetMeshBuffers::UploadGeometry(vtkOpenGLRenderWindow* context, vtkTetMes
 //------------------------------------------------------------------------------
 bool vtkTetMeshBuffers::Fail(const char* what, vtkTetBufferTexture* buffer)
 {
-  this->LastError = std::string("the mesh's ") + what + " " + buffer->GetLastError();
+  const std::string why = buffer->GetLastError();
+  this->LastError = std::string("the mesh's ") + what + " " +
+    (why.empty() ? "could not be written (out of GPU memory?)" : why);
   return false;
 }
 
@@ -197,57 +237,58 @@ bool vtkTetMeshBuffers::UploadTopology(
   }
   const int words = this->TopologyWords;
   const int nb = this->NeighborBits;
-  std::vector<uint32_t> packed(static_cast<size_t>(words) * numTets, 0u);
-  std::vector<int> xors(words ? 0 : numTets);
-  std::vector<std::array<int, 4>> wide(words ? 0 : numTets);
   const int xorBits = this->XorBits;
-  vtkSMPTools::For(0, numTets, [&](size_t begin, size_t end) {
-    for (size_t t = begin; t < end; ++t)
+  // Tet t's neighbours, slot k the one opposite the k-th smallest vertex
+  // id (the shader finds it by ranking the four ids it knows); returns the
+  // XOR of its vertex ids.
+  auto topology = [&](size_t t, std::array<int, 4>& slots) {
+    const auto& v = tets[t];
+    std::array<int, 4> order = { 0, 1, 2, 3 };
+    std::sort(order.begin(), order.end(), [&v](int i, int j) { return v[i] < v[j]; });
+    for (int k = 0; k < 4; ++k)
     {
-      const auto& v = tets[t];
-      const int x = v[0] ^ v[1] ^ v[2] ^ v[3];
-      // Slot k holds the neighbour opposite the k-th smallest vertex id,
-      // which the shader finds by ranking the four ids it knows.
-      std::array<int, 4> order = { 0, 1, 2, 3 };
-      std::sort(order.begin(), order.end(), [&v](int i, int j) { return v[i] < v[j]; });
-      uint32_t* w = words ? packed.data() + static_cast<size_t>(words) * t : nullptr;
-      for (int k = 0; k < 4; ++k)
-      {
-        const int n = nbrs[t][order[k]] >= 0 ? nbrs[t][order[k]]
-                                              : ((hullSides[t] >> order[k]) & 1 ? -2 : -1);
-        if (w)
-        {
-          const uint32_t code = n >= 0 ? static_cast<uint32_t>(n) : (1u << nb) + n;
-          PutBits(w, k * nb, nb, code);
-        }
-        else
-        {
-          wide[t][k] = n;
-        }
-      }
-      if (w)
-      {
-        PutBits(w, 4 * nb, xorBits, static_cast<uint32_t>(x));
-      }
-      else
-      {
-        xors[t] = x;
-      }
+      slots[k] = nbrs[t][order[k]] >= 0 ? nbrs[t][order[k]]
+                                         : ((hullSides[t] >> order[k]) & 1 ? -2 : -1);
     }
-  });
+    return v[0] ^ v[1] ^ v[2] ^ v[3];
+  };
   if (words)
   {
     this->TetXor->ReleaseGraphicsResources(context);
+    auto fill = [&](size_t first, size_t count, uint32_t* out) {
+      for (size_t j = 0; j < count; ++j)
+      {
+        std::array<int, 4> slots;
+        const int x = topology(first + j, slots);
+        uint32_t* w = out + words * j;
+        for (int k = 0; k < 4; ++k)
+        {
+          const int n = slots[k];
+          PutBits(w, k * nb, nb, n >= 0 ? static_cast<uint32_t>(n) : (1u << nb) + n);
+        }
+        PutBits(w, 4 * nb, xorBits, static_cast<uint32_t>(x));
+      }
+    };
+    if (!UploadInChunks(context, this->Neighbors, numTets,
+          words == 3 ? vtkTetBufferTexture::RGB32I : vtkTetBufferTexture::RGBA32I, fill))
+    {
+      return this->Fail("tet neighbours", this->Neighbors);
+    }
+    return true;
   }
-  else if (!this->TetXor->Upload(context, xors.data(), numTets, vtkTetBufferTexture::R32I))
+  std::vector<int> xors(numTets);
+  std::vector<std::array<int, 4>> wide(numTets);
+  vtkSMPTools::For(0, numTets, [&](size_t begin, size_t end) {
+    for (size_t t = begin; t < end; ++t)
+    {
+      xors[t] = topology(t, wide[t]);
+    }
+  });
+  if (!this->TetXor->Upload(context, xors.data(), numTets, vtkTetBufferTexture::R32I))
   {
     return this->Fail("tets", this->TetXor);
   }
-  const bool uploaded = words
-    ? this->Neighbors->Upload(context, packed.data(), numTets,
-        words == 3 ? vtkTetBufferTexture::RGB32I : vtkTetBufferTexture::RGBA32I)
-    : this->Neighbors->Upload(context, wide.data(), numTets, vtkTetBufferTexture::RGBA32I);
-  if (!uploaded)
+  if (!this->Neighbors->Upload(context, wide.data(), numTets, vtkTetBufferTexture::RGBA32I))
   {
     return this->Fail("tet neighbours", this->Neighbors);
   }
@@ -266,18 +307,16 @@ bool vtkTetMeshBuffers::UploadVertexIds(
   bool uploaded;
   if (this->VertexBits)
   {
-    std::vector<uint32_t> packed(3 * numTets, 0u);
-    vtkSMPTools::For(0, numTets, [&](size_t begin, size_t end) {
-      for (size_t t = begin; t < end; ++t)
+    auto fill = [&](size_t first, size_t count, uint32_t* out) {
+      for (size_t j = 0; j < count; ++j)
       {
         for (int k = 0; k < 4; ++k)
         {
-          PutBits(packed.data() + 3 * t, k * vb, vb, static_cast<uint32_t>(tets[t][k]));
+          PutBits(out + 3 * j, k * vb, vb, static_cast<uint32_t>(tets[first + j][k]));
         }
       }
-    });
-    uploaded =
-      this->Vertices->Upload(context, packed.data(), numTets, vtkTetBufferTexture::RGB32I);
+    };
+    uploaded = UploadInChunks(context, this->Vertices, numTets, vtkTetBufferTexture::RGB32I, fill);
   }
   else
   {
