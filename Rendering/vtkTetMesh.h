@@ -14,8 +14,9 @@
  *
  * Cells that are not tetrahedra are split with vtkDataSetTriangleFilter
  * (which keeps the point and cell data); 0D, 1D and 2D cells are ignored and
- * counted.  The adjacency is found in O(n) expected time by hashing each
- * face's sorted vertex triple.  A face shared by more than two tets is
+ * counted.  The adjacency is found in O(n) time: each tet's faces go into
+ * the bucket of their smallest vertex, and each bucket is sorted by the
+ * other two (in parallel).  A face shared by more than two tets is
  * non-manifold: it is counted, and each tet keeps it as a boundary face
  * rather than being linked to an arbitrary partner.
  *

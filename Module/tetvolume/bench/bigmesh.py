@@ -10,9 +10,9 @@ against the grid's own size (GetActualMemorySize).  Then the slope of each
 against the tet count on a log-log plot.
 
 Time series: LOX post with new point scalars every frame (same mesh), frame
-times of the ray caster against a still frame and against VTK PT, all in one
-process and window, interleaved; the mesh must not be rebuilt
-(vtkTetMesh::GetNumberOfBuilds).
+times of both mappers against a still frame and against VTK PT, all in one
+process, each mapper in its own window, interleaved frame by frame; the mesh
+must not be rebuilt (vtkTetMesh::GetNumberOfBuilds).
 
 It needs a window: run it under Xvfb.
 """
@@ -85,6 +85,13 @@ def worker_bigmesh(n, size, frames):
     win.Render()
     grid = make_grid(n)
     grid_bytes = grid.GetActualMemorySize() * 1024
+    # The mesh's preparation alone, wall clock and CPU time of all threads
+    # (the CPU time does not depend on what else loads the machine).
+    alone = tv.vtkTetMesh()
+    wall, cpu = time.perf_counter(), time.process_time()
+    alone.Build(grid)
+    build_wall, build_cpu = time.perf_counter() - wall, time.process_time() - cpu
+    del alone
     rss_before = _vm("VmRSS")
     _reset_peak()
     mapper = tv.vtkGPUTetraRayCastMapper()
@@ -104,7 +111,8 @@ def worker_bigmesh(n, size, frames):
         times.append(_render_ms(win))
     return dict(n=n, tets=int(mesh.GetNumberOfTets()), points=int(mesh.GetNumberOfPoints()),
                 size=size, grid_bytes=grid_bytes, rss_before=rss_before, peak=_vm("VmHWM"),
-                first_frame_ms=first, prepare_ms=prepare, stage_ms=stages, frame_ms=times,
+                first_frame_ms=first, prepare_ms=prepare,
+                build_wall_ms=1000.0 * build_wall, build_cpu_ms=1000.0 * build_cpu, stage_ms=stages, frame_ms=times,
                 gpu_bytes=int(mapper.GetGPUMemoryBytes()), builds=mesh.GetNumberOfBuilds(),
                 error=mapper.GetLastInputError())
 
@@ -127,9 +135,9 @@ def worker_timeseries(data_dir, size, frames):
              for k in range(frames)]
     rows = {}
     wins = {}
-    for name in ("raycast", "vtk-pt"):
+    for name in ("raycast", "projection", "vtk-pt"):
         win, ren = open_window(size)
-        mapper = mappers.new_mapper(name)
+        mapper, _ = mappers.new_mapper(name)
         mapper.SetInputData(data)
         vol = vtkVolume()
         vol.SetMapper(mapper)
@@ -152,6 +160,7 @@ def worker_timeseries(data_dir, size, frames):
     array.Modified()
     mesh = wins["raycast"][1].GetMesh()
     return dict(size=size, tets=int(mesh.GetNumberOfTets()), builds=mesh.GetNumberOfBuilds(),
+                builds_projection=wins["projection"][1].GetMesh().GetNumberOfBuilds(),
                 rows=rows)
 
 
@@ -182,13 +191,16 @@ STAGES = ["PrepareGrid", "ReadPoints", "GatherTets", "Adjacency", "HullFaces"]
 
 def bigmesh_table(results):
     mb = 1024.0 * 1024.0
-    lines = ["| grid | tets | mesh stages ms (%s) | preparation + upload s | us/tet | first frame s | frame ms median "
+    lines = ["| grid | tets | mesh stages ms (%s) | mesh alone: wall s, CPU s (CPU us/tet) | preparation + upload s | us/tet | first frame s | frame ms median "
              "[min-max] | peak MB | grid MB | peak / grid |" % " / ".join(STAGES),
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in results:
         f = r["frame_ms"]
-        lines.append("| %d^3 | %d | %s | %.2f | %.3f | %.2f | %.0f [%.0f-%.0f] | %.0f | %.0f | %.2f |"
+        lines.append("| %d^3 | %d | %s | %.2f, %.2f (%.3f) | %.2f | %.3f | %.2f | %.0f [%.0f-%.0f] "
+                     "| %.0f | %.0f | %.2f |"
                      % (r["n"], r["tets"], " / ".join("%.0f" % s for s in r["stage_ms"]),
+                        r["build_wall_ms"] / 1000.0, r["build_cpu_ms"] / 1000.0,
+                        1000.0 * r["build_cpu_ms"] / r["tets"],
             r["prepare_ms"] / 1000.0, 1000.0 * r["prepare_ms"] / r["tets"],
             r["first_frame_ms"] / 1000.0,
             _median(f), min(f), max(f), r["peak"] / mb, r["grid_bytes"] / mb,
@@ -214,7 +226,9 @@ def timeseries_table(r):
         lines.append("| %s | %.0f [%.0f-%.0f] | %.0f [%.0f-%.0f] | %.2f |" % (
             name, _median(s), min(s), max(s), _median(t), min(t), max(t), pt / _median(t)))
     lines.append("")
-    lines.append("Mesh builds of the ray caster over the run: %d." % r["builds"])
+    lines.append("Mesh builds over the run (one window each, %d frames with new scalars): "
+                 "ray caster %d, cell projection %d." % (
+                     len(r["rows"]["raycast"]["series"]), r["builds"], r["builds_projection"]))
     return "\n".join(lines)
 
 
