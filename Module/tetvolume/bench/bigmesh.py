@@ -191,6 +191,7 @@ STAGES = ["PrepareGrid", "ReadPoints", "GatherTets", "Adjacency", "HullFaces"]
 
 def bigmesh_table(results):
     mb = 1024.0 * 1024.0
+    nan = float("nan")
     lines = ["| grid | tets | mesh stages ms (%s) | mesh alone: wall s, CPU s (CPU us/tet) | preparation + upload s | us/tet | first frame s | frame ms median "
              "[min-max] | peak MB | grid MB | peak / grid |" % " / ".join(STAGES),
              "|---|---|---|---|---|---|---|---|---|---|---|"]
@@ -199,8 +200,8 @@ def bigmesh_table(results):
         lines.append("| %d^3 | %d | %s | %.2f, %.2f (%.3f) | %.2f | %.3f | %.2f | %.0f [%.0f-%.0f] "
                      "| %.0f | %.0f | %.2f |"
                      % (r["n"], r["tets"], " / ".join("%.0f" % s for s in r["stage_ms"]),
-                        r["build_wall_ms"] / 1000.0, r["build_cpu_ms"] / 1000.0,
-                        1000.0 * r["build_cpu_ms"] / r["tets"],
+                        r.get("build_wall_ms", nan) / 1000.0, r.get("build_cpu_ms", nan) / 1000.0,
+                        1000.0 * r.get("build_cpu_ms", nan) / r["tets"],
             r["prepare_ms"] / 1000.0, 1000.0 * r["prepare_ms"] / r["tets"],
             r["first_frame_ms"] / 1000.0,
             _median(f), min(f), max(f), r["peak"] / mb, r["grid_bytes"] / mb,
@@ -215,6 +216,28 @@ def bigmesh_table(results):
                          _slope(tets, [_median(r["frame_ms"]) for r in results]),
                          _slope(tets, [r["peak"] for r in results])))
     return "\n".join(lines)
+
+
+def bigmesh_plot(results, path):
+    """The log-log plot of the big-mesh rows: seconds and GB against tets."""
+    from .plots import _pyplot
+    plt = _pyplot()
+    tets = [r["tets"] for r in results]
+    series = [("first frame (s)", [r["first_frame_ms"] / 1000.0 for r in results]),
+              ("preparation + upload (s)", [r["prepare_ms"] / 1000.0 for r in results]),
+              ("frame (s, median)", [_median(r["frame_ms"]) / 1000.0 for r in results]),
+              ("peak memory (GB)", [r["peak"] / 2.0 ** 30 for r in results]),
+              ("grid (GB)", [r["grid_bytes"] / 2.0 ** 30 for r in results])]
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for label, ys in series:
+        ax.loglog(tets, ys, marker="o", label="%s, slope %.2f" % (label, _slope(tets, ys)))
+    ax.set_xlabel("tets")
+    ax.set_title("Ray caster, n^3 grids split into tets, 512x512 (llvmpipe, loaded 2-core VM)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
 
 
 def timeseries_table(r):
@@ -232,6 +255,25 @@ def timeseries_table(r):
     return "\n".join(lines)
 
 
+def _write(out, results):
+    """Print the tables; with `out`, also write them, the JSON and the plot there."""
+    text = []
+    if results.get("bigmesh"):
+        text.append(bigmesh_table(results["bigmesh"]))
+    if results.get("timeseries"):
+        text.append(timeseries_table(results["timeseries"]))
+    print("\n\n".join(text))
+    if not out:
+        return
+    os.makedirs(out, exist_ok=True)
+    with open(os.path.join(out, "bigmesh.json"), "w") as f:
+        json.dump(results, f, indent=1)
+    with open(os.path.join(out, "BIGMESH.md"), "w") as f:
+        f.write("\n\n".join(text) + "\n")
+    if len(results.get("bigmesh", [])) >= 2:
+        bigmesh_plot(results["bigmesh"], os.path.join(out, "bigmesh.png"))
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(prog="python -m tetvolume.bench.bigmesh", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -244,8 +286,16 @@ def main(argv=None):
     p.add_argument("--no-timeseries", action="store_true")
     p.add_argument("--no-bigmesh", action="store_true")
     p.add_argument("--out", help="also write the tables and JSON into this folder")
+    p.add_argument("--report-only", action="store_true",
+                   help="render nothing: rewrite the tables and the plot from the "
+                        "bigmesh.json already in --out")
     p.add_argument("--worker", nargs="+", help=argparse.SUPPRESS)
     a = p.parse_args(argv)
+    if a.report_only:
+        with open(os.path.join(a.out, "bigmesh.json")) as f:
+            results = json.load(f)
+        _write(a.out, results)
+        return 0
     if a.worker:
         kind = a.worker[0]
         if kind == "bigmesh":
@@ -254,7 +304,7 @@ def main(argv=None):
             r = worker_timeseries(a.data, a.size, a.frames)
         print(json.dumps(r))
         return 0
-    text, results = [], {}
+    results = {}
     if not a.no_bigmesh:
         big = []
         for n in [int(x) for x in a.grids.split(",") if x]:
@@ -262,19 +312,10 @@ def main(argv=None):
                                "--frames", str(a.frames)]))
             print(json.dumps(big[-1]), file=sys.stderr)
         results["bigmesh"] = big
-        text.append(bigmesh_table(big))
     if not a.no_timeseries:
-        ts = _child(["timeseries", "--size", str(a.size), "--frames", str(a.frames),
-                     "--data", a.data])
-        results["timeseries"] = ts
-        text.append(timeseries_table(ts))
-    print("\n\n".join(text))
-    if a.out:
-        os.makedirs(a.out, exist_ok=True)
-        with open(os.path.join(a.out, "bigmesh.json"), "w") as f:
-            json.dump(results, f, indent=1)
-        with open(os.path.join(a.out, "BIGMESH.md"), "w") as f:
-            f.write("\n\n".join(text) + "\n")
+        results["timeseries"] = _child(["timeseries", "--size", str(a.size), "--frames",
+                                        str(a.frames), "--data", a.data])
+    _write(a.out, results)
     return 0
 
 
