@@ -83,6 +83,20 @@ def worker_bigmesh(n, size, frames):
     tv = import_rendering()
     win, ren = open_window(size)
     win.Render()
+    # Compile the ray caster's shaders on a small mesh first, so that the
+    # first frame's CPU time less a still frame's is the big mesh's
+    # preparation and upload.
+    small = make_grid(4)
+    warm = tv.vtkGPUTetraRayCastMapper()
+    warm.SetInputData(small)
+    warm_volume = vtkVolume()
+    warm_volume.SetMapper(warm)
+    warm_volume.SetProperty(_property(small))
+    ren.AddVolume(warm_volume)
+    set_camera(ren.GetActiveCamera(), small, "oblique")
+    win.Render()
+    ren.RemoveVolume(warm_volume)
+    warm.ReleaseGraphicsResources(win)
     grid = make_grid(n)
     grid_bytes = grid.GetActualMemorySize() * 1024
     # The mesh's preparation alone, wall clock and CPU time of all threads
@@ -101,8 +115,13 @@ def worker_bigmesh(n, size, frames):
     vol.SetProperty(_property(grid))
     ren.AddVolume(vol)
     set_camera(ren.GetActiveCamera(), grid, "oblique")
+    cpu = time.process_time()
     first = _render_ms(win)
+    first_cpu = time.process_time() - cpu
     prepare = mapper.GetLastPrepareMilliseconds()
+    cpu = time.process_time()
+    still = _render_ms(win)
+    still_cpu = time.process_time() - cpu
     mesh = mapper.GetMesh()
     stages = [mesh.GetStageSeconds(s) * 1000.0 for s in range(mesh.NUMBER_OF_STAGES)]
     times = []
@@ -112,7 +131,8 @@ def worker_bigmesh(n, size, frames):
     return dict(n=n, tets=int(mesh.GetNumberOfTets()), points=int(mesh.GetNumberOfPoints()),
                 size=size, grid_bytes=grid_bytes, rss_before=rss_before, peak=_vm("VmHWM"),
                 first_frame_ms=first, prepare_ms=prepare,
-                build_wall_ms=1000.0 * build_wall, build_cpu_ms=1000.0 * build_cpu, stage_ms=stages, frame_ms=times,
+                build_wall_ms=1000.0 * build_wall, build_cpu_ms=1000.0 * build_cpu,
+                first_cpu_ms=1000.0 * first_cpu, still_ms=still, still_cpu_ms=1000.0 * still_cpu, stage_ms=stages, frame_ms=times,
                 gpu_bytes=int(mapper.GetGPUMemoryBytes()), builds=mesh.GetNumberOfBuilds(),
                 error=mapper.GetLastInputError())
 
@@ -192,17 +212,20 @@ STAGES = ["PrepareGrid", "ReadPoints", "GatherTets", "Adjacency", "HullFaces"]
 def bigmesh_table(results):
     mb = 1024.0 * 1024.0
     nan = float("nan")
-    lines = ["| grid | tets | mesh stages ms (%s) | mesh alone: wall s, CPU s (CPU us/tet) | preparation + upload s | us/tet | first frame s | frame ms median "
+    lines = ["| grid | tets | mesh stages ms (%s) | mesh alone: wall s, CPU s (CPU us/tet) | preparation + upload s | us/tet | CPU s: first frame - still frame (us/tet) | first frame s | frame ms median "
              "[min-max] | peak MB | grid MB | peak / grid |" % " / ".join(STAGES),
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in results:
         f = r["frame_ms"]
-        lines.append("| %d^3 | %d | %s | %.2f, %.2f (%.3f) | %.2f | %.3f | %.2f | %.0f [%.0f-%.0f] "
+        extra = r.get("first_cpu_ms", nan) - r.get("still_cpu_ms", nan)
+        lines.append("| %d^3 | %d | %s | %.2f, %.2f (%.3f) | %.2f | %.3f | %.2f (%.3f) | %.2f | "
+                     "%.0f [%.0f-%.0f] "
                      "| %.0f | %.0f | %.2f |"
                      % (r["n"], r["tets"], " / ".join("%.0f" % s for s in r["stage_ms"]),
                         r.get("build_wall_ms", nan) / 1000.0, r.get("build_cpu_ms", nan) / 1000.0,
                         1000.0 * r.get("build_cpu_ms", nan) / r["tets"],
             r["prepare_ms"] / 1000.0, 1000.0 * r["prepare_ms"] / r["tets"],
+            extra / 1000.0, 1000.0 * extra / r["tets"],
             r["first_frame_ms"] / 1000.0,
             _median(f), min(f), max(f), r["peak"] / mb, r["grid_bytes"] / mb,
             r["peak"] / r["grid_bytes"]))
