@@ -14,8 +14,9 @@
  *
  * Cells that are not tetrahedra are split with vtkDataSetTriangleFilter
  * (which keeps the point and cell data); 0D, 1D and 2D cells are ignored and
- * counted.  The adjacency is found in O(n) expected time by hashing each
- * face's sorted vertex triple.  A face shared by more than two tets is
+ * counted.  The adjacency is found in O(n) time: each tet's faces go into
+ * the bucket of their smallest vertex, and each bucket is sorted by the
+ * other two (in parallel).  A face shared by more than two tets is
  * non-manifold: it is counted, and each tet keeps it as a boundary face
  * rather than being linked to an arbitrary partner.
  *
@@ -80,6 +81,15 @@ public:
    * why, when nothing renderable is left (no input, no points, no 3D cells).
    */
   bool Build(vtkDataSet* input);
+
+  /**
+   * For a time series on an input that had to be split (or cleaned): take
+   * the input's new point data into the prepared grid without rebuilding.
+   * Possible where the prepared grid kept the input's points as they were
+   * (same ids and coordinates) and the input's cell data has not changed
+   * since the Build(); false where a Build() is needed.
+   */
+  bool UpdatePointData(vtkDataSet* input);
 
   /**
    * The reason the last Build() failed, empty after a success.
@@ -148,6 +158,29 @@ public:
   vtkIdType GetNumberOfHullFaces() const { return this->NumberOfHullFaces; }
   ///@}
 
+  /** Build's stages, for GetStageSeconds(). */
+  enum Stages
+  {
+    PREPARE_GRID = 0, // valid volume cells, split into tets
+    READ_POINTS,      // coordinates, duplicate points merged
+    GATHER_TETS,      // oriented, degenerate and ghost tets dropped
+    ADJACENCY,        // neighbours and boundary faces
+    HULL_FACES,       // boundary faces on the convex hull
+    NUMBER_OF_STAGES
+  };
+
+  /** Wall-clock seconds the last Build() spent in a stage. */
+  double GetStageSeconds(int stage) const
+  {
+    return stage >= 0 && stage < NUMBER_OF_STAGES ? this->StageSeconds[stage] : 0.0;
+  }
+
+  /**
+   * How many times Build() ran on this object: a time series whose scalars
+   * alone change must not rebuild the mesh.
+   */
+  int GetNumberOfBuilds() const { return this->NumberOfBuilds; }
+
   /** Bounds of the points used by tets: xmin xmax ymin ymax zmin zmax. */
   const double* GetBounds() const { return this->Bounds; }
 
@@ -208,6 +241,13 @@ protected:
   vtkIdType NumberOfNonManifoldFaces = 0;
   vtkIdType NumberOfMergedPoints = 0;
   vtkIdType NumberOfHullFaces = 0;
+  // For UpdatePointData(): the split input, whether its points are the
+  // prepared grid's, and its cell data's time.
+  vtkDataSet* SplitInput = nullptr;
+  bool SplitKeptPoints = false;
+  vtkMTimeType SplitCellDataTime = 0;
+  double StageSeconds[NUMBER_OF_STAGES] = {};
+  int NumberOfBuilds = 0;
 
 private:
   vtkTetMesh(const vtkTetMesh&) = delete;

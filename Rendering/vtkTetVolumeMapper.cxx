@@ -237,9 +237,12 @@ bool vtkTetVolumeMapper::PrepareInput(vtkVolume* vol)
     }
   }
   const vtkMTimeType dataTime = input->GetMTime();
+  // A split input's new point data (a time step) reaches the split without
+  // a rebuild where its points stayed as they were (vtkTetMesh::UpdatePointData).
   const bool split = this->MeshValid && this->Mesh->GetPreparedGrid() != input;
   if (input != this->LastInput || geometryTime != this->LastGeometryTime ||
-    this->MergeDuplicatePoints != this->LastMerge || (split && dataTime != this->LastDataTime))
+    this->MergeDuplicatePoints != this->LastMerge ||
+    (split && dataTime != this->LastDataTime && !this->Mesh->UpdatePointData(input)))
   {
     this->Mesh->SetMergeDuplicatePoints(this->MergeDuplicatePoints);
     this->MeshValid = this->Mesh->Build(input);
@@ -305,6 +308,7 @@ void vtkTetVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   this->LastBytesUploaded = this->Buffers->GetLastUploadBytes();
+  this->LastPrepareMilliseconds = 1000.0 * (vtkTimerLog::GetUniversalTime() - start);
   if (!this->Table->Update(context) || !this->TransferFunction->Upload(context))
   {
     return;

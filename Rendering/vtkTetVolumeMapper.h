@@ -165,6 +165,8 @@ public:
   vtkGetMacro(LastPasses, int);
   vtkGetMacro(LastFrameMilliseconds, double);
   vtkGetMacro(LastBytesUploaded, vtkIdType);
+  /** Of LastFrameMilliseconds: mesh preparation, scalars and uploads. */
+  vtkGetMacro(LastPrepareMilliseconds, double);
   ///@}
 
   ///@{
@@ -307,6 +309,7 @@ protected:
   vtkIdType LastTetsVisited = 0;
   int LastPasses = 0;
   double LastFrameMilliseconds = 0.0;
+  double LastPrepareMilliseconds = 0.0;
   vtkIdType LastBytesUploaded = 0;
 
 private:
