@@ -15,6 +15,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import tvscene  # noqa: E402
+import pv_scene  # noqa: E402
 
 from paraview import servermanager  # noqa: E402
 from paraview.simple import *  # noqa: E402,F401,F403
@@ -45,50 +46,15 @@ def main():
     if args.connect:
         LoadPlugin(args.plugin, remote=False, ns=globals())
 
-    reader = XMLUnstructuredGridReader(FileName=[args.mesh])
-    reader.UpdatePipeline()
-    info = reader.GetDataInformation()
-    bounds = info.GetBounds()
-    arr = (reader.PointData if args.association == "POINTS" else reader.CellData)[args.scalars]
-    rng = arr.GetRange()
-    length = sum((bounds[2 * i + 1] - bounds[2 * i]) ** 2 for i in range(3)) ** 0.5
-    tf = tvscene.transfer_function(rng, length)
-
-    view = CreateView("RenderView")
-    view.ViewSize = [args.size, args.size]
-    view.OrientationAxesVisibility = 0
-    view.UseColorPaletteForBackground = 0
-    view.Background = [0.0, 0.0, 0.0]
-    view.EnableRenderOnInteraction = 0
-    # Exact pictures: no FXAA (on by default in ParaView's settings; it
-    # smooths edges of the composited image) and no lossy image compression
-    # between server and client (LZ4 at quality 3 reduces the colours).
-    view.UseFXAA = 0
-    view.CompressorConfig = "NULL"
-
-    disp = Show(reader, view)
-    disp.SetRepresentationType("TetVolume")
-    ColorBy(disp, (args.association, args.scalars))
-    lut = GetColorTransferFunction(args.scalars)
-    lut.AutomaticRescaleRangeMode = "Never"
-    lut.ColorSpace = "RGB"
-    lut.Discretize = 0
-    lut.RGBPoints = [v for node in tf["color"] for v in node]
-    pwf = GetOpacityTransferFunction(args.scalars)
-    pwf.Points = [v for x, a in tf["opacity"] for v in (x, a, 0.5, 0.0)]
-    disp.ScalarOpacityUnitDistance = tf["unit_distance"]
-    disp.TetVolumeMapper = tvscene.MAPPERS[args.mapper]
+    reader, bounds, tf = pv_scene.load(args.mesh, args.scalars, args.association)
+    view = pv_scene.view(args.size)
+    disp = pv_scene.show(reader, view, args.scalars, tf, args.mapper, args.association)
     disp.TetVolumeOpacityThreshold = args.opacity_threshold
     disp.TetVolumeBlendMode = args.blend
 
     for kind in args.cameras.split(","):
         cam = tvscene.camera(bounds, kind)
-        view.CameraPosition = cam["position"]
-        view.CameraFocalPoint = cam["focal_point"]
-        view.CameraViewUp = cam["view_up"]
-        view.CameraViewAngle = cam["view_angle"]
-        view.CameraParallelProjection = 1 if cam["parallel"] else 0
-        view.CameraParallelScale = cam["parallel_scale"]
+        pv_scene.set_camera(view, cam)
         Render(view)
         stem = os.path.join(args.out, "%s-%s" % (args.mapper, kind))
         SaveScreenshot(stem + ".png", view, ImageResolution=[args.size, args.size],

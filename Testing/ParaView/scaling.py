@@ -7,7 +7,9 @@ mpiexec -n N /usr/bin/time -f 'rank max RSS %M KB' pvbatch scaling.py
 
 Prints the first frame (redistribution, mesh preparation and upload, shader
 builds) and each further frame (camera turned 3 degrees: rendering and IceT
-compositing only), and rank 0's piece.
+compositing only), rank 0's piece and its mapper's GPU memory.  With
+PARAVIEW_LOG_RENDERING_VERBOSITY=INFO every rank also logs IceT's times per
+frame (run_scaling.sh sums them up).
 """
 import argparse
 import os
@@ -17,7 +19,8 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import tvscene  # noqa: E402
-from paraview.simple import *  # noqa: E402,F401,F403
+import pv_scene  # noqa: E402
+from paraview.simple import GetActiveCamera, LoadPlugin, Render  # noqa: E402
 
 
 def main():
@@ -25,51 +28,33 @@ def main():
     ap.add_argument("--plugin", required=True)
     ap.add_argument("--mesh", required=True)
     ap.add_argument("--scalars", required=True)
-    ap.add_argument("--mapper", default="raycast")
+    ap.add_argument("--mapper", default="raycast", choices=sorted(tvscene.MAPPERS))
     ap.add_argument("--size", type=int, default=512)
     ap.add_argument("--frames", type=int, default=6)
     args = ap.parse_args()
     LoadPlugin(args.plugin, remote=False, ns=globals())
-    reader = XMLUnstructuredGridReader(FileName=[args.mesh])
-    reader.UpdatePipeline()
-    bounds = reader.GetDataInformation().GetBounds()
-    length = sum((bounds[2 * i + 1] - bounds[2 * i]) ** 2 for i in range(3)) ** 0.5
-    tf = tvscene.transfer_function(reader.PointData[args.scalars].GetRange(), length)
-    view = CreateView("RenderView")
-    view.ViewSize = [args.size, args.size]
-    view.OrientationAxesVisibility = 0
-    view.UseFXAA = 0
-    disp = Show(reader, view)
-    disp.SetRepresentationType("TetVolume")
-    ColorBy(disp, ("POINTS", args.scalars))
-    lut = GetColorTransferFunction(args.scalars)
-    lut.AutomaticRescaleRangeMode = "Never"
-    lut.RGBPoints = [v for node in tf["color"] for v in node]
-    GetOpacityTransferFunction(args.scalars).Points = [
-        v for x, a in tf["opacity"] for v in (x, a, 0.5, 0.0)]
-    disp.ScalarOpacityUnitDistance = tf["unit_distance"]
-    disp.TetVolumeMapper = tvscene.MAPPERS[args.mapper]
-    cam = tvscene.camera(bounds, "oblique")
-    view.CameraPosition = cam["position"]
-    view.CameraFocalPoint = cam["focal_point"]
-    view.CameraViewUp = cam["view_up"]
-    view.CameraViewAngle = cam["view_angle"]
+    reader, bounds, tf = pv_scene.load(args.mesh, args.scalars)
+    view = pv_scene.view(args.size)
+    disp = pv_scene.show(reader, view, args.scalars, tf, args.mapper)
+    pv_scene.set_camera(view, tvscene.camera(bounds, "oblique"))
     t0 = time.perf_counter()
     Render(view)
     first = time.perf_counter() - t0
+    print("scaling: frame end first", flush=True)
     times = []
-    for _ in range(args.frames):
+    for i in range(args.frames):
         GetActiveCamera().Azimuth(3.0)
         t0 = time.perf_counter()
         Render(view)
         times.append(time.perf_counter() - t0)
-    rep = disp.GetClientSideObject().GetActiveRepresentation()
-    piece = rep.GetActiveVolumeMapper().GetInputDataObject(0, 0)
+        print("scaling: frame end %d" % i, flush=True)
+    mapper = disp.GetClientSideObject().GetActiveRepresentation().GetActiveVolumeMapper()
+    piece = mapper.GetInputDataObject(0, 0)
     print("scaling: mapper %s size %d first frame %.2f s, frames %s s, median %.3f s, "
-          "rank 0 piece %d cells" % (args.mapper, args.size, first,
-                                      " ".join("%.3f" % t for t in times),
-                                      statistics.median(times),
-                                      piece.GetNumberOfCells() if piece else 0))
+          "rank 0 piece %d cells, its GPU memory %.1f MB"
+          % (args.mapper, args.size, first, " ".join("%.3f" % t for t in times),
+             statistics.median(times), piece.GetNumberOfCells() if piece else 0,
+             mapper.GetGPUMemoryBytes() / 1e6 if piece else 0.0))
 
 
 if __name__ == "__main__":
