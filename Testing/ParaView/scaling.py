@@ -40,14 +40,12 @@ def main():
     t0 = time.perf_counter()
     Render(view)
     first = time.perf_counter() - t0
-    print("scaling: frame end first", flush=True)
     times = []
     for i in range(args.frames):
         GetActiveCamera().Azimuth(3.0)
         t0 = time.perf_counter()
         Render(view)
         times.append(time.perf_counter() - t0)
-        print("scaling: frame end %d" % i, flush=True)
     mapper = disp.GetClientSideObject().GetActiveRepresentation().GetActiveVolumeMapper()
     piece = mapper.GetInputDataObject(0, 0)
     print("scaling: mapper %s size %d first frame %.2f s, frames %s s, median %.3f s, "
