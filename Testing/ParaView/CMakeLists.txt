@@ -18,12 +18,31 @@ endfunction ()
 # watertight: README "Accuracy").
 tetvolume_paraview_test("Serial.LOX.raycast" 900 serial --mesh lox --mapper raycast)
 tetvolume_paraview_test("Serial.LOX.cellproj" 900 serial --mesh lox --mapper cellproj)
-# 2 ranks against 1 rank, every pixel: LOX post with both mappers and all
-# four cameras; Blunt Fin with both mappers, oblique and close-up.
+# 2 ranks against 1 rank, every pixel, LOX post and Blunt Fin, both mappers,
+# all four cameras.
 foreach (mapper raycast cellproj)
   tetvolume_paraview_test("MPI2.LOX.${mapper}" 1500 mpi --ranks 2 --mesh lox --mapper ${mapper})
-  tetvolume_paraview_test("MPI2.BluntFin.${mapper}" 1200 mpi --ranks 2 --mesh bluntfin
-    --mapper ${mapper} --cameras oblique,closeup)
+  tetvolume_paraview_test("MPI2.BluntFin.${mapper}" 1500 mpi --ranks 2 --mesh bluntfin
+    --mapper ${mapper})
+endforeach ()
+# 4 ranks against 1 rank, every pixel, within the same 2/255.  They fail in
+# ParaView 5.11 (worst 3-4/255, up to 103 of 16,384 pixels, 4-rank pictures
+# darker: IceT blends 8-bit images with truncating integer arithmetic, once
+# per rank boundary a ray crosses; docs/SCALING.md "Compositing"), so they
+# stay disabled (listed as "Disabled" by ctest, not passed) until the
+# compositing is exact; -DTETVOLUME_PARAVIEW_MPI4=ON runs them.
+option(TETVOLUME_PARAVIEW_MPI4 "Run the 4-rank ParaView comparisons (fail in 5.11: IceT 8-bit blending)" OFF)
+foreach (mapper raycast cellproj)
+  foreach (mesh lox bluntfin)
+    set(_name "MPI4.${mesh}.${mapper}")
+    string(REPLACE "lox" "LOX" _name "${_name}")
+    string(REPLACE "bluntfin" "BluntFin" _name "${_name}")
+    tetvolume_paraview_test("${_name}" 1800 mpi --ranks 4 --mesh ${mesh} --mapper ${mapper}
+      --timeout 700)
+    if (NOT TETVOLUME_PARAVIEW_MPI4)
+      set_tests_properties("ParaView.${_name}" PROPERTIES DISABLED TRUE)
+    endif ()
+  endforeach ()
 endforeach ()
 tetvolume_paraview_test("ClientServer" 900 clientserver --mesh lox --mapper raycast
   --cameras oblique)
