@@ -7,7 +7,7 @@ mpiexec -n N /usr/bin/time -f 'rank max RSS %M KB' pvbatch scaling.py
 
 Prints the first frame (redistribution, mesh preparation and upload, shader
 builds) and each further frame (camera turned 3 degrees: rendering and IceT
-compositing only), rank 0's piece and its mapper's GPU memory.  With
+compositing only) and rank 0's piece.  With
 PARAVIEW_LOG_RENDERING_VERBOSITY=INFO every rank also logs IceT's times per
 frame (run_scaling.sh sums them up).
 """
@@ -49,10 +49,9 @@ def main():
     mapper = disp.GetClientSideObject().GetActiveRepresentation().GetActiveVolumeMapper()
     piece = mapper.GetInputDataObject(0, 0)
     print("scaling: mapper %s size %d first frame %.2f s, frames %s s, median %.3f s, "
-          "rank 0 piece %d cells, its GPU memory %.1f MB"
+          "rank 0 piece %d cells"
           % (args.mapper, args.size, first, " ".join("%.3f" % t for t in times),
-             statistics.median(times), piece.GetNumberOfCells() if piece else 0,
-             mapper.GetGPUMemoryBytes() / 1e6 if piece else 0.0))
+             statistics.median(times), piece.GetNumberOfCells() if piece else 0))
 
 
 if __name__ == "__main__":
