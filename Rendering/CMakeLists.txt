@@ -3,6 +3,7 @@ set(tetvolume_shaders
   glsl/vtkTetCommon.glsl
   glsl/vtkTetSideTests.glsl
   glsl/vtkTetPreIntegration.glsl
+  glsl/vtkTetClip.glsl
   glsl/vtkTetRayCastEntryVS.glsl
   glsl/vtkTetRayCastEntryFS.glsl
   glsl/vtkTetRayCastWalkFS.glsl

@@ -420,6 +420,7 @@ void vtkGPUCellProjectionMapper::RenderVolume(
   vtkTetGLUtilities::SetUniformMatrix(draw, "tetMVP", mvp);
   frames.SetRayUniforms(draw);
   frames.SetLengthUniforms(draw);
+  this->SetClippingUniforms(draw);
   draw->SetUniform4f("tetEye", glm::value_ptr(eye));
   draw->SetUniformf("tetGrowPixels", gl.GrowPixels);
   gl.EmptyVAO->Bind();

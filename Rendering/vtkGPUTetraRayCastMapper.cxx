@@ -505,6 +505,7 @@ void vtkGPUTetraRayCastMapper::RunWalkPass(Frame& frame, bool fromEye)
   walk->SetUniformi("tetOpaqueDepth", gl.OpaqueDepth->GetTextureUnit());
   frame.Transforms.SetRayUniforms(walk);
   frame.Transforms.SetLengthUniforms(walk);
+  this->SetClippingUniforms(walk);
   walk->SetUniformi("tetEyeTet", frame.EyeTet);
   const glm::ivec4& ev = frame.EyeVertices;
   const int ev01[2] = { ev.x, ev.y };

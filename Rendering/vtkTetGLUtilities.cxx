@@ -6,6 +6,7 @@
 #include "vtkTextureObject.h"
 #include "vtk_glew.h"
 
+#include "vtkTetClip.h"
 #include "vtkTetCommon.h"
 #include "vtkTetPreIntegration.h"
 #include "vtkTetSharedConstantsGLSL.h"
@@ -84,6 +85,7 @@ std::string vtkTetGLUtilities::ComposeShader(const char* source, const std::stri
   vtkShaderProgram::Substitute(s, "//TET::Common", vtkTetCommon);
   vtkShaderProgram::Substitute(s, "//TET::SideTests", vtkTetSideTests);
   vtkShaderProgram::Substitute(s, "//TET::PreIntegration", vtkTetPreIntegration);
+  vtkShaderProgram::Substitute(s, "//TET::Clip", vtkTetClip);
   return s;
 }
 

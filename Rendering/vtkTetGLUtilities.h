@@ -69,7 +69,8 @@ public:
    * "//VTK::System::Dec" (where every shader starts) the constants C++ and
    * GLSL share (vtkTetSharedConstants.h) and `defines`; at "//TET::Common"
    * mesh access and pixel rays, at "//TET::SideTests" the Plücker side
-   * tests, at "//TET::PreIntegration" the exact segment integral.
+   * tests, at "//TET::PreIntegration" the exact segment integral, at
+   * "//TET::Clip" the clipping planes' ray interval (with TET_CLIP_PLANES).
    */
   static std::string ComposeShader(const char* source, const std::string& defines = "");
 

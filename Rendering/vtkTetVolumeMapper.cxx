@@ -10,9 +10,12 @@
 #include "vtkExecutive.h"
 #include "vtkInformation.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkPlaneCollection.h"
 #include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTetGLM.h"
 #include "vtkTetGLUtilities.h"
 #include "vtkTetMesh.h"
 #include "vtkTetMeshBuffers.h"
@@ -23,6 +26,7 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -72,7 +76,50 @@ std::string vtkTetVolumeMapper::ComposeShader(const char* source, const std::str
 std::string vtkTetVolumeMapper::GetShaderVariant() const
 {
   const bool mip = this->BlendMode == vtkUnstructuredGridVolumeMapper::MAXIMUM_INTENSITY_BLEND;
-  return this->Buffers->GetShaderDefines() + (mip ? "#define TET_MAXIMUM_INTENSITY\n" : "");
+  const int planes = this->GetNumberOfClipPlanesUsed();
+  return this->Buffers->GetShaderDefines() + (mip ? "#define TET_MAXIMUM_INTENSITY\n" : "") +
+    (planes > 0 ? "#define TET_CLIP_PLANES " + std::to_string(planes) + "\n" : "");
+}
+
+//------------------------------------------------------------------------------
+int vtkTetVolumeMapper::GetNumberOfClipPlanesUsed() const
+{
+  return this->ClippingPlanes ? std::min(this->ClippingPlanes->GetNumberOfItems(), 6) : 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkTetVolumeMapper::SetClippingUniforms(vtkShaderProgram* program) const
+{
+  const int count = this->GetNumberOfClipPlanesUsed();
+  if (count > 0)
+  {
+    program->SetUniform4fv("tetClipPlanes", count, this->ClipPlanes);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkTetVolumeMapper::ComputeClipPlanes(vtkVolume* vol)
+{
+  const int count = this->GetNumberOfClipPlanesUsed();
+  // Data coordinates are center + scale * normalized ones.
+  const double* center = this->Buffers->GetCenter();
+  const double scale = this->Buffers->GetScale();
+  for (int i = 0; i < count; ++i)
+  {
+    double eq[4];
+    this->GetClippingPlaneInDataCoords(vol->GetMatrix(), i, eq);
+    const glm::dvec3 normal(eq[0], eq[1], eq[2]);
+    const double length = glm::length(normal);
+    const double offset = glm::dot(normal, glm::dvec3(center[0], center[1], center[2])) + eq[3];
+    // A plane without a normal keeps all or nothing, by its offset's sign.
+    const glm::dvec4 p = length > 0.0 && std::isfinite(length)
+      ? glm::dvec4(normal / length, offset / (length * scale))
+      : glm::dvec4(0.0, 0.0, 0.0, offset >= 0.0 ? 1.0 : -1.0);
+    for (int k = 0; k < 4; ++k)
+    {
+      this->ClipPlanes[i][k] = static_cast<float>(p[k]);
+    }
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -306,6 +353,11 @@ void vtkTetVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   this->RenderProblemReported = false;
+  if (this->ClippingPlanes && this->ClippingPlanes->GetNumberOfItems() > 6)
+  {
+    this->ReportRenderProblem("More than 6 clipping planes: only the first 6 are used.");
+  }
+  this->ComputeClipPlanes(vol);
   this->RenderVolume(ren, vol, context);
   this->LastInputError.clear();
   this->LastFrameMilliseconds = 1000.0 * (vtkTimerLog::GetUniversalTime() - start);

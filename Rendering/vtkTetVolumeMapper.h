@@ -31,6 +31,7 @@
 class vtkDataArray;
 class vtkDataSet;
 class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
 class vtkTetMesh;
 class vtkTetMeshBuffers;
 class vtkTetPreIntegrationTable;
@@ -160,6 +161,21 @@ protected:
    */
   std::string GetShaderVariant() const;
 
+  /**
+   * The clipping planes the shaders take (at most 6; Render() says once when
+   * there are more).
+   */
+  int GetNumberOfClipPlanesUsed() const;
+
+  /**
+   * tetClipPlanes for tetClipInterval() (vtkTetClip.glsl): this frame's
+   * planes in the buffers' normalized mesh frame (Render() computes them),
+   * unit normals into the kept side.  Nothing without planes.
+   */
+  void SetClippingUniforms(vtkShaderProgram* program) const;
+  /** ClipPlanes from the clipping planes (world) and `vol`'s matrix. */
+  void ComputeClipPlanes(vtkVolume* vol);
+
   /** Say an input problem once (until the input changes), not every frame. */
   void ReportInputError(const std::string& message);
 
@@ -204,6 +220,8 @@ protected:
   std::string LastInputError;
   std::string LastRenderProblem;
   bool RenderProblemReported = false; // in this frame
+
+  float ClipPlanes[6][4] = {}; // this frame's, for SetClippingUniforms()
 
   vtkIdType LastTetsVisited = 0;
   int LastPasses = 0;

@@ -17,6 +17,8 @@
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtkTetGLM.h"
 #include "vtkUnsignedCharArray.h"
@@ -1156,6 +1158,22 @@ vtkMatrix4x4* vtkTetVolumeReference::GetVolumeMatrix()
   return this->VolumeMatrix;
 }
 
+//------------------------------------------------------------------------------
+void vtkTetVolumeReference::SetClippingPlanes(vtkPlaneCollection* planes)
+{
+  if (this->ClippingPlanes != planes)
+  {
+    this->ClippingPlanes = planes;
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkPlaneCollection* vtkTetVolumeReference::GetClippingPlanes()
+{
+  return this->ClippingPlanes;
+}
+
 vtkImageData* vtkTetVolumeReference::GetOutput()
 {
   return this->Output;
@@ -1391,6 +1409,19 @@ int vtkTetVolumeReference::Render()
   rgbaArray->SetNumberOfTuples(static_cast<vtkIdType>(width) * height);
   float* out = rgbaArray->GetPointer(0);
 
+  // Clipping planes (world): kept where dot(n, x) + d >= 0.
+  std::vector<glm::dvec4> clipPlanes;
+  if (this->ClippingPlanes)
+  {
+    for (int k = 0; k < this->ClippingPlanes->GetNumberOfItems(); ++k)
+    {
+      vtkPlane* plane = this->ClippingPlanes->GetItem(k);
+      const glm::dvec3 n(plane->GetNormal()[0], plane->GetNormal()[1], plane->GetNormal()[2]);
+      const glm::dvec3 o(plane->GetOrigin()[0], plane->GetOrigin()[1], plane->GetOrigin()[2]);
+      clipPlanes.emplace_back(n, -glm::dot(n, o));
+    }
+  }
+
   std::vector<Segment> segments;
   vtkIdType segmentCount = 0;
   for (int j = 0; j < height; ++j)
@@ -1407,13 +1438,40 @@ int vtkTetVolumeReference::Render()
       const double rayLength = glm::length(direction);
 
       segments.clear();
-      for (std::int64_t c = offsets[pixel]; c < offsets[pixel + 1]; ++c)
+      // The kept part [keptIn, keptOut] of the ray: each plane's value is
+      // linear along it, so each keeps a half-line of t.
+      double keptIn = 0.0, keptOut = 1.0;
+      for (const glm::dvec4& plane : clipPlanes)
+      {
+        const double a = glm::dot(glm::dvec3(plane), origin) + plane.w;
+        const double b = glm::dot(glm::dvec3(plane), direction);
+        if (b > 0.0)
+        {
+          keptIn = std::max(keptIn, -a / b);
+        }
+        else if (b < 0.0)
+        {
+          keptOut = std::min(keptOut, -a / b);
+        }
+        else if (a < 0.0)
+        {
+          keptOut = -1.0;
+        }
+      }
+      const std::int64_t candidatesEnd = keptIn < keptOut ? offsets[pixel + 1] : offsets[pixel];
+      for (std::int64_t c = offsets[pixel]; c < candidatesEnd; ++c)
       {
         const std::uint32_t t = candidates[c];
         const std::array<vtkIdType, 4>& ids = tets[t];
         const glm::dvec3 p[4] = { world[ids[0]], world[ids[1]], world[ids[2]], world[ids[3]] };
         double tIn, tOut, val[4], slope[4], den[4];
         if (!ClipRayToTet(p, origin, direction, tIn, tOut, val, slope, den))
+        {
+          continue;
+        }
+        tIn = std::max(tIn, keptIn);
+        tOut = std::min(tOut, keptOut);
+        if (!(tIn < tOut))
         {
           continue;
         }
@@ -1498,6 +1556,7 @@ void vtkTetVolumeReference::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Property: " << this->Property.Get() << "\n";
   os << indent << "Camera: " << this->Camera.Get() << "\n";
   os << indent << "VolumeMatrix: " << this->VolumeMatrix.Get() << "\n";
+  os << indent << "ClippingPlanes: " << this->ClippingPlanes.Get() << "\n";
   os << indent << "Size: " << this->Size[0] << " x " << this->Size[1] << "\n";
   os << indent << "OpacityConvention: " << this->OpacityConvention << "\n";
   os << indent << "BlendMode: " << this->BlendMode << "\n";

@@ -27,6 +27,8 @@
  * in order of entry.  This does not depend on the mesh's connectivity, so
  * non-convex meshes, holes and a camera inside the mesh need nothing special.
  *
+ * Clipping planes (SetClippingPlanes) cut each ray's interval exactly.
+ *
  * The output is premultiplied RGBA over transparent black, one float per
  * channel, row 0 at the bottom (as glReadPixels).  Shading, gradient opacity
  * and multi-component transfer functions are not modelled.
@@ -43,6 +45,7 @@ class vtkCamera;
 class vtkDataSet;
 class vtkImageData;
 class vtkMatrix4x4;
+class vtkPlaneCollection;
 class vtkVolumeProperty;
 
 class VTKRENDERINGTETVOLUME_EXPORT vtkTetVolumeReference : public vtkObject
@@ -126,6 +129,17 @@ public:
 
   ///@{
   /**
+   * Clipping planes in world coordinates, as vtkAbstractMapper's: only the
+   * part of each ray on the side of every plane its normal points to (where
+   * n . (x - origin) >= 0) is integrated.  nullptr (the default): none.
+   * Read at each Render().
+   */
+  void SetClippingPlanes(vtkPlaneCollection* planes);
+  vtkPlaneCollection* GetClippingPlanes();
+  ///@}
+
+  ///@{
+  /**
    * The image width and height in pixels (128 x 128 by default).
    */
   vtkSetVector2Macro(Size, int);
@@ -185,6 +199,7 @@ protected:
   vtkSmartPointer<vtkVolumeProperty> Property;
   vtkSmartPointer<vtkCamera> Camera;
   vtkSmartPointer<vtkMatrix4x4> VolumeMatrix;
+  vtkSmartPointer<vtkPlaneCollection> ClippingPlanes;
   char* ScalarArrayName = nullptr;
   int ScalarMode;
   int VectorComponent = -1;

@@ -8,6 +8,7 @@
 //TET::Common
 //TET::SideTests
 //TET::PreIntegration
+//TET::Clip
 uniform mat3 tetLengthMatrix; // normalized mesh frame -> world, linear part / scale
 uniform float tetLengthScale; // that scale
 flat in ivec4 tetIds; // the vertex ids, positively oriented
@@ -82,10 +83,17 @@ void main()
   vec4 tv = vec4(v0.t, v1.t, v2.t, v3.t);
   float tIn = dot(wIn, tv);
   float tOut = dot(wOut, tv);
-  // Clip to the near plane (t = 0) and to the opaque geometry (or far plane).
+  // Clip to the near plane (t = 0) and to the opaque geometry (or far plane),
+  // and to the clipping planes.
   float tEnd = tetOpaqueT(gl_FragCoord.xy, rayW);
+#ifdef TET_CLIP_PLANES
+  vec2 kept = tetClipInterval(origin, direction);
+  float t0 = max(tIn, max(kept.x, 0.0));
+  float t1 = min(tOut, min(tEnd, kept.y));
+#else
   float t0 = max(tIn, 0.0);
   float t1 = min(tOut, tEnd);
+#endif
   if (!(t1 > t0))
   {
     discard;

@@ -12,6 +12,7 @@
 //TET::Common
 //TET::SideTests
 //TET::PreIntegration
+//TET::Clip
 uniform isamplerBuffer tetNeighbors; // neighbour opposite each vertex, ascending ids;
                                      // -1 boundary, -2 boundary on the convex hull
 #ifndef TET_TOPOLOGY_WORDS
@@ -204,6 +205,22 @@ void main()
   tetPixelRay(gl_FragCoord.xy, origin, direction, rayW);
   tetSetRay(origin, direction);
   float tEnd = tetOpaqueT(gl_FragCoord.xy, rayW);
+  // What is integrated: [tStart, tEnd], the near plane (t = 0) to the
+  // opaque geometry, cut by the clipping planes.
+#ifdef TET_CLIP_PLANES
+  vec2 kept = tetClipInterval(origin, direction);
+  float tStart = max(kept.x, 0.0);
+  tEnd = min(tEnd, kept.y);
+  if (!(tEnd > tStart))
+  {
+    gl_FragData[0] = acc; // nothing of this ray is kept
+    state[TET_STATE_DONE] = 1.0;
+    gl_FragData[1] = state;
+    return;
+  }
+#else
+  const float tStart = 0.0;
+#endif
   float lengthScale = length(tetLengthMatrix * rayD) * tetLengthScale;
 
   // The face (a, b, c) the ray enters the current tet through, ordered so
@@ -311,8 +328,8 @@ void main()
     bool missing = !(max(max(a.s, b.s), max(c.s, e.d.s)) < tetMissingScalar);
 #endif
 
-    // The part of this tet's segment between the near plane and tEnd.
-    float t0 = max(tIn, 0.0);
+    // The part of this tet's segment between tStart and tEnd.
+    float t0 = max(tIn, tStart);
     float t1 = min(tOut, tEnd);
     if (t1 > t0 && !missing)
     {
