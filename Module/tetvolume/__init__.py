@@ -4,7 +4,9 @@ The wrapped C++ classes (vtkGPUTetraRayCastMapper, ...) plus a pure-Python
 layer: pyvista helpers and the ``tetvolume`` command line.
 
 - ``tetvolume.add_volume(plotter, mesh, ...)``: ``pyvista.Plotter.add_volume``
-  with a TetVolume mapper (see :mod:`tetvolume.plotting`).
+  with a TetVolume mapper (see :mod:`tetvolume.plotting`);
+  ``tetvolume.add_volume_clip_plane(plotter, mesh, ...)``: a plane widget
+  that clips it.
 - :mod:`tetvolume.readers`: .vtu, legacy .vtk, PLOT3D and Exodus readers.
 - :mod:`tetvolume.render`: headless rendering with any of the four mappers.
 - :mod:`tetvolume.images`: image comparison (PSNR, RMSE, max error) and I/O.
@@ -36,7 +38,7 @@ _SUBMODULES = ("cli", "errors", "images", "readers", "render", "tetrahedralize",
                "demo")
 
 
-from .plotting import add_volume  # noqa: E402  (pyvista is imported on the first call)
+from .plotting import add_volume, add_volume_clip_plane  # noqa: E402,F401  (pyvista: on first call)
 
 
 def __getattr__(name):

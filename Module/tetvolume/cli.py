@@ -116,6 +116,11 @@ def _build_parser():
     p.add_argument("--parallel", action="store_true", help="parallel projection")
     p.add_argument("--background", nargs=3, type=_unit_float, default=(0.0, 0.0, 0.0),
                    metavar=("R", "G", "B"), help="background colour, 0 to 1 (default black)")
+    p.add_argument("--clip", nargs=6, type=_finite_float, action="append", default=[],
+                   metavar=("OX", "OY", "OZ", "NX", "NY", "NZ"),
+                   help="a clipping plane through (OX, OY, OZ) keeping the side its normal "
+                        "(NX, NY, NZ) points to; up to 6, repeat the option (TetVolume "
+                        "methods only)")
     p.add_argument("--function", type=int, default=153, metavar="N",
                    help="the PLOT3D function to compute (default 153, velocity magnitude; "
                         "100 density, 110 pressure, 120 temperature, ...)")
@@ -233,6 +238,7 @@ def _cmd_render(args):
         raise InputError(f"--zoom {args.zoom}: must be positive")
     if args.unit_distance is not None and args.unit_distance <= 0:
         raise InputError(f"--unit-distance {args.unit_distance}: must be positive")
+    _check_clip(args.clip, args.method)
     require_opengl()
 
     progress = ProgressPrinter(enabled=not args.quiet)
@@ -261,6 +267,7 @@ def _cmd_render(args):
                                   background=args.background, blending=args.blending,
                                   progress=progress)
     try:
+        scene.set_clip_planes(args.clip)
         scene.set_view(args.azimuth, args.elevation, args.zoom, args.parallel)
         progress.say(f"rendering the first frame with {scene.mapper.GetClassName()} "
                      "(mesh preparation, upload, shaders)")
@@ -289,6 +296,22 @@ def _cmd_render(args):
     finally:
         scene.close()
     return 0
+
+
+def _check_clip(planes, method):
+    """--clip: at most 6 planes, each with a normal, and only for a TetVolume mapper."""
+    from .render import mapper_class
+
+    if not planes:
+        return
+    if len(planes) > 6:
+        raise InputError(f"--clip given {len(planes)} times: at most 6 clipping planes")
+    for plane in planes:
+        if not any(plane[3:]):
+            raise InputError(f"--clip {' '.join(f'{v:g}' for v in plane)}: the normal is zero")
+    if not mapper_class(method)().IsA("vtkTetVolumeMapper"):
+        raise InputError(f"--clip with --method {method}: VTK's unstructured grid mappers ignore "
+                         "clipping planes; use raycast or projection")
 
 
 def _finite_range(values):

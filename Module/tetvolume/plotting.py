@@ -38,6 +38,10 @@ Beyond pyvista (keyword only):
 - Any VTK dataset (not only pyvista's) and a MultiBlock (merged).
 - Vector scalars, which pyvista refuses: their magnitude, or ``component=i``.
 
+Clipping planes: :func:`add_volume_clip_plane` is pyvista's
+``add_volume_clip_plane`` (a plane widget on the volume) for meshes; or
+``actor.mapper.AddClippingPlane(plane)`` as in VTK.
+
 Anti-aliasing is pyvista's: both mappers draw into a multisampled window
 the picture they draw into a plain one.
 """
@@ -303,4 +307,59 @@ def add_volume(plotter, *args, method="raycast", opacity_convention=None, compon
     return actor
 
 
-__all__ = ["add_volume", "PARAMETERS"]
+def add_volume_clip_plane(plotter, volume, normal="x", invert=False, widget_color=None,
+                          value=0.0, assign_to_axis=None, tubing=False, origin_translation=True,
+                          outline_translation=False, implicit=True, normal_rotation=True,
+                          interaction_event="end", origin=None, outline_opacity=None, **kwargs):
+    """``pyvista.Plotter.add_volume_clip_plane`` for meshes: a plane widget clips the volume.
+
+    The same arguments as pyvista's (0.46.5), which offers it for ImageData
+    only: ``volume`` is a mesh (given with ``kwargs`` to :func:`add_volume`,
+    ``method=`` included) or a volume that :func:`add_volume` returned.  The
+    widget's plane becomes a clipping plane of the TetVolume mapper, which
+    cuts every ray exactly there: the volume is kept on the side the normal
+    points to, or on the other with ``invert=True``, shifted by ``value``
+    along the normal (pyvista accepts both and ignores them).  Moving the
+    widget moves the plane at ``interaction_event``; more planes (up to 6)
+    come from more calls.
+
+    Returns
+    -------
+    vtkImplicitPlaneWidget or vtkPlaneWidget
+        The widget (``implicit`` picks which), as pyvista returns it.
+    """
+    import pyvista
+    from vtkmodules.vtkCommonDataModel import vtkPlane
+
+    from .vtkRenderingTetVolume import vtkTetVolumeMapper
+
+    if not isinstance(volume, pyvista.plotting.volume.Volume):
+        volume = add_volume(plotter, volume, **kwargs)
+    elif kwargs:
+        raise TypeError(f"unexpected keyword arguments for an existing volume: "
+                        f"{', '.join(sorted(kwargs))}")
+    if not isinstance(volume.mapper, vtkTetVolumeMapper):
+        raise TypeError("the volume has no TetVolume mapper: give the mesh, or a volume from "
+                        "tetvolume.add_volume (pyvista's own add_volume_clip_plane clips "
+                        "ImageData volumes)")
+    plane = vtkPlane()
+    sign = -1.0 if invert else 1.0
+
+    def callback(widget_normal, widget_origin):
+        n = np.asarray(widget_normal, dtype=float) * sign
+        plane.SetNormal(*n)
+        length = np.linalg.norm(n)
+        shift = n / length * value if length > 0 else 0.0
+        plane.SetOrigin(*(np.asarray(widget_origin, dtype=float) + shift))
+
+    widget = plotter.add_plane_widget(
+        callback=callback, bounds=volume.bounds, factor=1.25, normal=normal, color=widget_color,
+        tubing=tubing, assign_to_axis=assign_to_axis, origin_translation=origin_translation,
+        outline_translation=outline_translation, implicit=implicit, origin=origin,
+        normal_rotation=normal_rotation, interaction_event=interaction_event,
+        outline_opacity=outline_opacity)
+    volume.mapper.AddClippingPlane(plane)
+    return widget
+
+
+__all__ = ["add_volume", "add_volume_clip_plane", "PARAMETERS"]

@@ -170,6 +170,17 @@ class OffscreenScene:
         self.renderer.AddVolume(self.volume)
         self.renderer.ResetCamera()
 
+    def set_clip_planes(self, planes):
+        """Clipping planes, each (ox, oy, oz, nx, ny, nz): kept where the normal points."""
+        from vtkmodules.vtkCommonDataModel import vtkPlane
+
+        self.mapper.RemoveAllClippingPlanes()
+        for p in planes:
+            plane = vtkPlane()
+            plane.SetOrigin(*p[:3])
+            plane.SetNormal(*p[3:])
+            self.mapper.AddClippingPlane(plane)
+
     # -- camera ------------------------------------------------------------
     def set_view(self, azimuth=0.0, elevation=0.0, zoom=1.0, parallel=False, roll=0.0):
         """Reset the camera to the data, then turn it (degrees) and zoom."""

@@ -24,8 +24,8 @@ def _plotter(**kwargs):
 def exact_picture(pl, actor):
     """The volume as vtkTetVolumeReference draws it for this camera, over the background.
 
-    Same input, scalars, volume property, matrix, blend mode and opacity
-    convention as the actor's mapper: the picture pyvista's parameters ask
+    Same input, scalars, volume property, matrix, blend mode, opacity
+    convention and clipping planes as the actor's mapper: the picture pyvista's parameters ask
     for, integrated exactly.  An (h, w, 3) uint8 array, top row first.
     """
     from vtkmodules.util.numpy_support import vtk_to_numpy
@@ -46,6 +46,7 @@ def exact_picture(pl, actor):
     ref.SetSize(*SIZE)
     ref.SetOpacityConvention(mapper.GetOpacityConvention())
     ref.SetBlendMode(mapper.GetBlendMode())
+    ref.SetClippingPlanes(mapper.GetClippingPlanes())
     assert ref.Render()
     rgb = vtkImageData()
     tetvolume.vtkTetVolumeReference.CompositeOverBackground(
