@@ -138,3 +138,27 @@ def test_cli_clip_errors(run_cli, post_path, tmp_path, args, phrase):
     from test_cli import one_line_error
 
     one_line_error(run_cli("render", post_path, "-o", tmp_path / "x.png", *args), phrase)
+
+
+@needs_display
+def test_gallery_lox_post_cut_open_baseline(data_dir, check_baseline):
+    """The README's picture: LOX post as the demo draws it, and cut open along the flow."""
+    from tetvolume import demo, readers, render, transfer
+
+    data = readers.read_dataset(data_dir / "lox-post" / "postxyz.bin",
+                                data_dir / "lox-post" / "postq.bin")
+    assoc, name = readers.select_scalars(data, None, "lox")
+    clim = transfer.resolve_clim(None, render.scalar_values(data, assoc, name))
+    prop = transfer.demo_property(clim, transfer.default_opacity_unit_distance(data))
+    scene = render.OffscreenScene(data, "raycast", prop, assoc, name, size=(320, 320))
+    try:
+        pictures = []
+        # The plane through the post's axis, along the flow: the wake cut open.
+        for planes in ([], [(*data.GetCenter(), 0.0, 1.0, 0.0)]):
+            scene.set_clip_planes(planes)
+            scene.set_view(**demo.DEMO_VIEW)
+            scene.render()
+            pictures.append(scene.read_rgb())
+    finally:
+        scene.close()
+    check_baseline(np.hstack(pictures), "python_clip_lox_post.png")
