@@ -24,4 +24,18 @@ vec2 tetClipInterval(vec3 o, vec3 d)
   }
   return vec2(lo, hi);
 }
+
+// Whether the tet with these corners lies wholly on the clipped-away side of
+// one plane: none of its segments is kept, so it need not be drawn.
+bool tetClippedAway(vec3 p0, vec3 p1, vec3 p2, vec3 p3)
+{
+  bool away = false;
+  for (int i = 0; i < TET_CLIP_PLANES; ++i)
+  {
+    vec4 p = tetClipPlanes[i];
+    vec4 v = vec4(dot(p.xyz, p0), dot(p.xyz, p1), dot(p.xyz, p2), dot(p.xyz, p3)) + p.w;
+    away = away || all(lessThan(v, vec4(0.0)));
+  }
+  return away;
+}
 #endif

@@ -17,6 +17,7 @@
 // positions, the four scalars and the TF interval of the smallest.
 //TET::Common
 //TET::PreIntegration
+//TET::Clip
 uniform isamplerBuffer tetOrder;    // tet ids, back to front
 uniform isamplerBuffer tetVertices; // positively oriented vertex ids per tet (packed:
                                     // TET_VERTEX_BITS each)
@@ -97,6 +98,9 @@ void main()
   bool eyeInside = all(greaterThanEqual(inward, -tolerance));
 
   bool missing = !(max(max(s.x, s.y), max(s.z, s.w)) < tetMissingScalar);
+#ifdef TET_CLIP_PLANES
+  missing = missing || tetClippedAway(p0, p1, p2, p3); // nothing of it kept: not drawn either
+#endif
   if (missing || !(det > 0.0))
   {
     gl_Position = vec4(2.0, 2.0, 0.0, 1.0); // all four corners alike: no area
