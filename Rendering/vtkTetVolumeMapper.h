@@ -42,6 +42,7 @@
 class vtkDataArray;
 class vtkDataSet;
 class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
 class vtkTetMesh;
 class vtkTetMeshBuffers;
 class vtkTetOpaqueDepth;
@@ -218,6 +219,21 @@ protected:
    */
   std::string GetShaderVariant() const;
 
+  /**
+   * The clipping planes the shaders take (at most 6; Render() says once when
+   * there are more).
+   */
+  int GetNumberOfClipPlanesUsed() const;
+
+  /**
+   * tetClipPlanes for tetClipInterval() (vtkTetClip.glsl): this frame's
+   * planes in the buffers' normalized mesh frame (Render() computes them),
+   * unit normals into the kept side.  Nothing without planes.
+   */
+  void SetClippingUniforms(vtkShaderProgram* program) const;
+  /** ClipPlanes from the clipping planes (world) and `vol`'s matrix. */
+  void ComputeClipPlanes(vtkVolume* vol);
+
   /** Say an input problem once (until the input changes), not every frame. */
   void ReportInputError(const std::string& message);
 
@@ -305,6 +321,8 @@ protected:
   std::string LastInputError;
   std::string LastRenderProblem;
   bool RenderProblemReported = false; // in this frame
+
+  float ClipPlanes[6][4] = {}; // this frame's, for SetClippingUniforms()
 
   vtkIdType LastTetsVisited = 0;
   int LastPasses = 0;

@@ -28,6 +28,7 @@ set(tetvolume_cxx_tests
   TestGPUTetraRayCastInteractive
   TestGPUCellProjectionInteractive
   TestTetVolumeTimeSeries
+  TestGPUClippingPlanes
   )
 set(tetvolume_test_sources)
 foreach (test IN LISTS tetvolume_cxx_tests)
