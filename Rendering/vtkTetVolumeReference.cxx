@@ -32,6 +32,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 vtkStandardNewMacro(vtkTetVolumeReference);
@@ -51,6 +52,9 @@ constexpr double NegligibleDepth = 45.0;
 constexpr double RelativeTolerance = 1e-12;
 constexpr double AbsoluteTolerance = 1e-16;
 constexpr int MaxLevel = 30;
+// With MatchMapperRounding, shorter segments (in the ray parameter, 0 to 1
+// from the near to the far plane) are point contacts to rounding.
+constexpr double PointContactLength = 1e-12;
 
 //------------------------------------------------------------------------------
 // Gauss-Legendre rule on [0, 1], nodes found by Newton's method so that no
@@ -760,11 +764,23 @@ bool LexLess(const glm::dvec3& a, const glm::dvec3& b)
 }
 
 // For a ray lying in a face's plane: whether it is inside once moved by
-// eps (1, eps, eps^2), eps -> 0+ (simulation of simplicity).  One shift for
-// all faces keeps the decisions those of a real line, so a ray along a face
-// or an edge is counted in exactly one of the tets around it.
-bool PerturbedInside(const glm::dvec3& inwardNormal)
+// eps tie1 + eps^2 tie2, then eps^3 (1, eps, eps^2), eps -> 0+ (simulation
+// of simplicity).  One shift for all faces keeps the decisions those of a
+// real line, so a ray along a face or an edge is counted in exactly one of
+// the tets around it.  With MatchMapperRounding, tie1 and tie2 are the
+// walk's rayE1 and rayE2 (vtkTetSideTests.glsl), along which its exact ties
+// move the ray's origin; else they are 0.
+bool PerturbedInside(
+  const glm::dvec3& inwardNormal, const glm::dvec3& tie1, const glm::dvec3& tie2)
 {
+  for (const glm::dvec3* tie : { &tie1, &tie2 })
+  {
+    const double side = glm::dot(inwardNormal, *tie);
+    if (side != 0.0)
+    {
+      return side > 0.0;
+    }
+  }
   if (inwardNormal.x != 0.0)
   {
     return inwardNormal.x > 0.0;
@@ -835,7 +851,8 @@ bool HasNonTetVolumeCells(vtkUnstructuredGrid* grid)
 // the tets of each pixel as lists: pixel p's are candidates[offsets[p]] to
 // candidates[offsets[p + 1] - 1].
 std::vector<std::uint32_t> BinTetsByPixel(const std::vector<std::array<vtkIdType, 4>>& tets,
-  const std::vector<glm::dvec4>& clip, int width, int height, std::vector<std::int64_t>& offsets)
+  const std::vector<glm::dvec4>& clip, int width, int height, double slack,
+  std::vector<std::int64_t>& offsets)
 {
   // Screen box of each tet's part between the near and far planes (clip
   // z + w >= 0 and w - z >= 0, where w > 0): its vertices there and its edges'
@@ -902,12 +919,12 @@ std::vector<std::uint32_t> BinTetsByPixel(const std::vector<std::array<vtkIdType
     if (!whole)
     {
       // Pixel i's centre is at x = 2 (i + 0.5) / W - 1.
-      auto first = [](double ndc, int n) {
-        const double p = std::max(-1.0, (ndc + 1.0) * 0.5 * n - 0.5 - 1e-7);
+      auto first = [slack](double ndc, int n) {
+        const double p = std::max(-1.0, (ndc + 1.0) * 0.5 * n - 0.5 - slack);
         return static_cast<int>(std::ceil(std::min(p, static_cast<double>(n))));
       };
-      auto last = [](double ndc, int n) {
-        const double p = std::min(static_cast<double>(n), (ndc + 1.0) * 0.5 * n - 0.5 + 1e-7);
+      auto last = [slack](double ndc, int n) {
+        const double p = std::min(static_cast<double>(n), (ndc + 1.0) * 0.5 * n - 0.5 + slack);
         return static_cast<int>(std::floor(std::max(p, -1.0)));
       };
       box.I0 = std::max(first(xmin, width), 0);
@@ -949,11 +966,68 @@ std::vector<std::uint32_t> BinTetsByPixel(const std::vector<std::array<vtkIdType
   return candidates;
 }
 
+// The GPU mappers' pixel rays (vtkTetFrame::SetRayUniforms, tetPixelRay and
+// tetSetRay in the shaders): in their normalized mesh frame, from the ray's
+// affine forms in NDC rounded to float, evaluated in float; with the walk's
+// tie-break directions rayE1 and rayE2.
+class MapperRays
+{
+public:
+  MapperRays(const glm::dmat4& normToClip, int width, int height)
+    : Viewport(static_cast<float>(width), static_cast<float>(height))
+  {
+    auto maxAbs = [](const glm::dmat4& m) {
+      double v = 0.0;
+      for (int i = 0; i < 4; ++i)
+      {
+        v = std::max(v, MaxAbs(glm::dvec3(m[i])));
+        v = std::max(v, std::abs(m[i][3]));
+      }
+      return v > 0.0 && std::isfinite(v) ? v : 1.0;
+    };
+    glm::dmat4 mvp = normToClip / maxAbs(normToClip);
+    glm::dmat4 inverse = glm::inverse(mvp);
+    inverse /= maxAbs(inverse);
+    auto point = [&](double x, double y, double z) {
+      const glm::dvec4 p = inverse * glm::dvec4(x, y, z, 1.0);
+      return glm::dvec3(p) / p.w;
+    };
+    const glm::dvec3 near0 = point(0, 0, -1), far0 = point(0, 0, 1);
+    const glm::dvec3 nearX = point(1, 0, -1) - near0, nearY = point(0, 1, -1) - near0;
+    const glm::dvec3 dirX = point(1, 0, 1) - far0 - nearX, dirY = point(0, 1, 1) - far0 - nearY;
+    this->Near = glm::mat3(glm::dmat3(near0, nearX, nearY));
+    this->Dir = glm::mat3(glm::dmat3(far0 - near0, dirX, dirY));
+  }
+
+  void Ray(int i, int j, glm::dvec3& origin, glm::dvec3& direction, glm::dvec3& tie1,
+    glm::dvec3& tie2) const
+  {
+    const glm::vec2 ndc =
+      glm::vec2(static_cast<float>(i) + 0.5f, static_cast<float>(j) + 0.5f) / this->Viewport *
+        2.0f -
+      1.0f;
+    const glm::vec3 o = this->Near * glm::vec3(1.0f, ndc);
+    const glm::vec3 d = this->Dir * glm::vec3(1.0f, ndc);
+    const glm::vec3 n = d * (1.0f / std::sqrt(glm::dot(d, d)));
+    const glm::vec3 helper = std::abs(n.x) < 0.6f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+    const glm::vec3 e1 = glm::normalize(glm::cross(n, helper));
+    origin = glm::dvec3(o);
+    direction = glm::dvec3(d);
+    tie1 = glm::dvec3(e1);
+    tie2 = glm::dvec3(glm::cross(n, e1));
+  }
+
+private:
+  glm::mat3 Near, Dir;
+  glm::vec2 Viewport;
+};
+
 // The part of the ray origin + t direction, t in [0, 1], inside the tet with
 // vertices p: false if none; else [tIn, tOut], and per face f the ray's
 // (unnormalized) barycentric val[f] + t slope[f] over den[f].
 bool ClipRayToTet(const glm::dvec3 p[4], const glm::dvec3& origin, const glm::dvec3& direction,
-  double& tIn, double& tOut, double val[4], double slope[4], double den[4])
+  const glm::dvec3& tie1, const glm::dvec3& tie2, double& tIn, double& tOut, double val[4],
+  double slope[4], double den[4])
 {
   tIn = 0.0;
   tOut = 1.0;
@@ -1003,7 +1077,7 @@ bool ClipRayToTet(const glm::dvec3 p[4], const glm::dvec3& origin, const glm::dv
     {
       tOut = std::min(tOut, -a / b);
     }
-    else if (a < 0.0 || (a == 0.0 && !PerturbedInside(flipped ? -normal : normal)))
+    else if (a < 0.0 || (a == 0.0 && !PerturbedInside(flipped ? -normal : normal, tie1, tie2)))
     {
       inside = false;
     }
@@ -1302,10 +1376,12 @@ int vtkTetVolumeReference::Render()
   const vtkIdType numPoints = grid->GetNumberOfPoints();
   std::vector<glm::dvec3> world(static_cast<std::size_t>(numPoints));
   std::vector<glm::dvec4> clip(static_cast<std::size_t>(numPoints));
+  std::vector<glm::dvec3> data(static_cast<std::size_t>(numPoints));
   for (vtkIdType i = 0; i < numPoints; ++i)
   {
     double p[3];
     grid->GetPoint(i, p);
+    data[i] = glm::dvec3(p[0], p[1], p[2]);
     glm::dvec4 h = volumeMatrix * glm::dvec4(p[0], p[1], p[2], 1.0);
     if (h.w != 1.0 && h.w != 0.0)
     {
@@ -1330,6 +1406,8 @@ int vtkTetVolumeReference::Render()
     return 0;
   }
   vtkIdType numInputTets = 0;
+  glm::dvec3 lo(std::numeric_limits<double>::max());
+  glm::dvec3 hi(-std::numeric_limits<double>::max());
   // Ghost cells belong to another piece or to none (as in vtkTetMesh).
   vtkUnsignedCharArray* ghosts = grid->GetCellGhostArray();
   const unsigned char ghostMask =
@@ -1348,6 +1426,19 @@ int vtkTetVolumeReference::Render()
       continue;
     }
     ++numInputTets;
+    {
+      // The mappers' mesh bounds: the vertices of finite tets of non-zero volume.
+      const glm::dvec3 q[4] = { data[ids[0]], data[ids[1]], data[ids[2]], data[ids[3]] };
+      const double det = glm::dot(q[1] - q[0], glm::cross(q[2] - q[0], q[3] - q[0]));
+      if (det != 0.0 && std::isfinite(det))
+      {
+        for (const glm::dvec3& v : q)
+        {
+          lo = glm::min(lo, v);
+          hi = glm::max(hi, v);
+        }
+      }
+    }
     const glm::dvec3 e1 = world[ids[1]] - world[ids[0]];
     const glm::dvec3 e2 = world[ids[2]] - world[ids[0]];
     const glm::dvec3 e3 = world[ids[3]] - world[ids[0]];
@@ -1379,8 +1470,37 @@ int vtkTetVolumeReference::Render()
   model.Build(this->Property, this->OpacityConvention);
 
   // Each pixel's candidate tets: those whose screen box holds its centre.
+  // With MatchMapperRounding, rays and tets in the mappers' normalized mesh
+  // frame, (p - centre) / (half the largest extent) rounded to float
+  // (vtkTetMeshBuffers), so that a ray within float rounding of a face's
+  // plane falls on the side the mappers' ray does.
+  std::unique_ptr<MapperRays> mapperRays;
+  glm::dmat3 rayToWorld(1.0); // the linear part of the rays' frame -> world
+  if (this->MatchMapperRounding && !tets.empty())
+  {
+    const glm::dvec3 center = 0.5 * (lo + hi);
+    const double extent = MaxAbs(hi - lo);
+    const double scale = extent > 0.0 && std::isfinite(extent) ? 0.5 * extent : 1.0;
+    const glm::dmat4 normToData(
+      scale, 0, 0, 0, 0, scale, 0, 0, 0, 0, scale, 0, center.x, center.y, center.z, 1);
+    const glm::dmat4 normToClip = worldToClip * volumeMatrix * normToData;
+    for (vtkIdType i = 0; i < numPoints; ++i)
+    {
+      const glm::dvec3 v = (data[i] - center) / scale;
+      world[i] = std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)
+        ? glm::dvec3(glm::vec3(v))
+        : glm::dvec3(0.0);
+      clip[i] = normToClip * glm::dvec4(world[i], 1.0);
+    }
+    rayToWorld = glm::dmat3(volumeMatrix * normToData);
+    mapperRays.reset(new MapperRays(normToClip, width, height));
+  }
+
+  // Each pixel's candidate tets: those whose screen box holds its centre
+  // (the mappers' float rays: within a thousandth of a pixel of it).
   std::vector<std::int64_t> offsets;
-  const std::vector<std::uint32_t> candidates = BinTetsByPixel(tets, clip, width, height, offsets);
+  const std::vector<std::uint32_t> candidates =
+    BinTetsByPixel(tets, clip, width, height, mapperRays ? 1e-3 : 1e-7, offsets);
 
   this->Output->SetDimensions(width, height, 1);
   this->Output->SetOrigin(0.0, 0.0, 0.0);
@@ -1398,13 +1518,21 @@ int vtkTetVolumeReference::Render()
     for (int i = 0; i < width; ++i)
     {
       const std::size_t pixel = static_cast<std::size_t>(j) * width + i;
-      const double x = 2.0 * (i + 0.5) / width - 1.0;
-      const double y = 2.0 * (j + 0.5) / height - 1.0;
-      const glm::dvec4 nearH = clipToWorld * glm::dvec4(x, y, -1.0, 1.0);
-      const glm::dvec4 farH = clipToWorld * glm::dvec4(x, y, 1.0, 1.0);
-      const glm::dvec3 origin = glm::dvec3(nearH) / nearH.w;
-      const glm::dvec3 direction = glm::dvec3(farH) / farH.w - origin;
-      const double rayLength = glm::length(direction);
+      glm::dvec3 origin, direction, tie1(0.0), tie2(0.0);
+      if (mapperRays)
+      {
+        mapperRays->Ray(i, j, origin, direction, tie1, tie2);
+      }
+      else
+      {
+        const double x = 2.0 * (i + 0.5) / width - 1.0;
+        const double y = 2.0 * (j + 0.5) / height - 1.0;
+        const glm::dvec4 nearH = clipToWorld * glm::dvec4(x, y, -1.0, 1.0);
+        const glm::dvec4 farH = clipToWorld * glm::dvec4(x, y, 1.0, 1.0);
+        origin = glm::dvec3(nearH) / nearH.w;
+        direction = glm::dvec3(farH) / farH.w - origin;
+      }
+      const double rayLength = glm::length(rayToWorld * direction);
 
       segments.clear();
       for (std::int64_t c = offsets[pixel]; c < offsets[pixel + 1]; ++c)
@@ -1413,7 +1541,15 @@ int vtkTetVolumeReference::Render()
         const std::array<vtkIdType, 4>& ids = tets[t];
         const glm::dvec3 p[4] = { world[ids[0]], world[ids[1]], world[ids[2]], world[ids[3]] };
         double tIn, tOut, val[4], slope[4], den[4];
-        if (!ClipRayToTet(p, origin, direction, tIn, tOut, val, slope, den))
+        if (!ClipRayToTet(p, origin, direction, tie1, tie2, tIn, tOut, val, slope, den))
+        {
+          continue;
+        }
+        // A ray that only touches a tet (through an edge or a vertex) gets a
+        // segment of rounding length; maximum intensity would count its
+        // scalar, where the mappers' walk, which decides such contacts by
+        // its tie-break, never sees it.
+        if (mapperRays && tOut - tIn <= PointContactLength)
         {
           continue;
         }
@@ -1501,5 +1637,6 @@ void vtkTetVolumeReference::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Size: " << this->Size[0] << " x " << this->Size[1] << "\n";
   os << indent << "OpacityConvention: " << this->OpacityConvention << "\n";
   os << indent << "BlendMode: " << this->BlendMode << "\n";
+  os << indent << "MatchMapperRounding: " << this->MatchMapperRounding << "\n";
   os << indent << "LastRenderSegments: " << this->LastRenderSegments << "\n";
 }

@@ -151,6 +151,26 @@ public:
   vtkGetMacro(BlendMode, int);
   ///@}
 
+  ///@{
+  /**
+   * Off (the default): each pixel's ray is the exact one through its centre,
+   * in double precision.  On: the ray and the vertices are those the GPU
+   * mappers see, in their normalized mesh frame ((p - centre) / half the
+   * largest extent of the tets' bounds, rounded to float), the ray from its
+   * affine forms rounded to float and evaluated in float; and a ray lying
+   * exactly in a face's plane is moved along the walk's tie-break directions
+   * (vtkTetSideTests.glsl).  These rays are off the exact ones by float
+   * rounding (about 1e-7 of the mesh's size), which no 8-bit pixel shows,
+   * except where a ray runs within that distance of a plane of faces across
+   * which the scalar jumps: there the reference's ray falls on the side the
+   * mappers' ray does, as theirs is the picture being judged.  The
+   * integration itself stays exact.
+   */
+  vtkSetMacro(MatchMapperRounding, bool);
+  vtkGetMacro(MatchMapperRounding, bool);
+  vtkBooleanMacro(MatchMapperRounding, bool);
+  ///@}
+
   /**
    * Render the image.  Returns 1 on success, 0 (with an error, and an empty
    * output) when there is no input, no points, no scalars, no tetrahedra,
@@ -191,6 +211,7 @@ protected:
   int Size[2] = { 128, 128 };
   int OpacityConvention = 0;
   int BlendMode;
+  bool MatchMapperRounding = false;
   vtkIdType LastRenderSegments = 0;
   vtkSmartPointer<vtkImageData> Output;
 

@@ -204,6 +204,9 @@ def _build_parser():
     p.add_argument("--max-error", type=_finite_float, metavar="E",
                    help="exit with status 1 when a pixel is off by more than E/255")
     p.add_argument("--quiet", action="store_true", help="no line per scene")
+    p.add_argument("--exact-rays", action="store_true",
+                   help="the reference casts the exact pixel rays, not the mappers' float ones "
+                        "(which decide ties within float rounding of a face's plane as they do)")
     p.set_defaults(run=_cmd_sweep)
 
     # bench (arguments are passed through; see _run_bench) -------------------

@@ -329,8 +329,11 @@ class Renderers:
         self._key = None
 
 
-def render_reference(mesh, scene):
-    """vtkTetVolumeReference's picture over black, (h, w, 3) uint8, top row first."""
+def render_reference(mesh, scene, exact_rays=False):
+    """vtkTetVolumeReference's picture over black, (h, w, 3) uint8, top row first.  Its
+    rays are the mappers' float rays (MatchMapperRounding), so a ray within float rounding
+    of a plane of faces falls on the side theirs does; ``exact_rays``: the exact pixel rays
+    in double precision instead."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
     from vtkmodules.vtkCommonDataModel import vtkImageData
     from vtkmodules.vtkRenderingCore import vtkCamera
@@ -345,6 +348,7 @@ def render_reference(mesh, scene):
     ref.SetProperty(mesh.property)
     ref.SetCamera(camera)
     ref.SetSize(*scene.size)
+    ref.SetMatchMapperRounding(not exact_rays)
     if not ref.Render():
         raise InputError(f"{mesh.name}: the reference did not render")
     rgb = vtkImageData()
@@ -379,7 +383,7 @@ def select_scenes(seed, count, meshes_wanted, kinds_wanted, load):
     return scenes
 
 
-def run(scenes, load, methods=METHODS, save=None, progress=None):
+def run(scenes, load, methods=METHODS, save=None, progress=None, exact_rays=False):
     """Render and compare every scene; returns a list of result dicts (one per scene and
     method: scene, method, psnr, max, bad_pixels, fails), in the order of the scenes."""
     renderers = Renderers()
@@ -391,7 +395,7 @@ def run(scenes, load, methods=METHODS, save=None, progress=None):
             scene = scenes[i]
             mesh = load(scene.mesh)
             start = time.perf_counter()
-            reference = render_reference(mesh, scene)
+            reference = render_reference(mesh, scene, exact_rays)
             for method in methods:
                 image = renderers.render(mesh, scene, method)
                 psnr, worst, bad = compare(image, reference)
@@ -481,7 +485,8 @@ def main(args):
         scenes = select_scenes(args.seed, args.count, args.meshes, args.kinds, load)
     say = None if args.quiet else (lambda text: print(text, flush=True))
     start = time.perf_counter()
-    results = run(scenes, load, save=args.save, progress=say)
+    results = run(scenes, load, save=args.save, progress=say,
+                  exact_rays=getattr(args, "exact_rays", False))
     print(f"\nseed {args.seed}: {len(scenes)} scenes in {time.perf_counter() - start:.0f} s")
     print("\n".join(summary(results)))
     print(f"\nthe worst scenes (PSNR, worst pixel, pixels off by more than 4/255):")
