@@ -35,6 +35,9 @@
 namespace
 {
 int Failures = 0;
+// The mappers' float rays move a ray by float rounding (about 6e-8 of the
+// mesh); the oblique cube's colours change by 5e-7 at most there.
+constexpr double MATCHED_TOLERANCE = 2e-6;
 
 void Check(bool ok, const std::string& what)
 {
@@ -768,6 +771,107 @@ void TestComposite()
       "CompositeOverBackground empty pixel shows the background");
   }
 }
+
+// (i) MatchMapperRounding: the mappers' float rays among float-rounded
+// vertices stay within float rounding of the exact picture, and a ray lying
+// exactly in a plane of faces goes to the side the walk's tie-break picks
+// (its origin moved along rayE1 = n x (1, 0, 0) for a ray direction n), where
+// the exact rays' tie-break picks the other.
+void TestMatchMapperRounding()
+{
+  // The oblique cube of TestObliqueCube, exact rays against the mappers'.
+  {
+    auto property = ManyNodeProperty();
+    vtkNew<vtkImageData> grid;
+    grid->SetDimensions(5, 5, 5);
+    grid->SetSpacing(0.25, 0.25, 0.25);
+    AddLinearField(grid, 0.0);
+    vtkNew<vtkCamera> camera;
+    camera->SetPosition(2.2, 1.7, 2.9);
+    camera->SetFocalPoint(0.5, 0.45, 0.55);
+    camera->SetViewUp(0.0, 1.0, 0.0);
+    camera->SetViewAngle(40.0);
+    camera->SetClippingRange(0.5, 20.0);
+    vtkNew<vtkTetVolumeReference> exact;
+    vtkNew<vtkTetVolumeReference> matched;
+    for (vtkTetVolumeReference* ref : { exact.Get(), matched.Get() })
+    {
+      ref->SetInputData(grid);
+      ref->SetProperty(property);
+      ref->SetCamera(camera);
+      ref->SetSize(48, 40);
+    }
+    matched->MatchMapperRoundingOn();
+    Check(exact->Render() == 1 && matched->Render() == 1, "(i) oblique Render");
+    vtkDataArray* a = exact->GetOutput()->GetPointData()->GetScalars();
+    vtkDataArray* b = matched->GetOutput()->GetPointData()->GetScalars();
+    double worst = 0.0;
+    for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
+    {
+      worst = std::max(worst, std::abs(a->GetVariantValue(i).ToDouble() -
+                                b->GetVariantValue(i).ToDouble()));
+    }
+    std::cout << "(i) mappers' rays against exact ones: worst " << worst << "\n";
+    CheckNear(worst, 0.0, MATCHED_TOLERANCE, "(i) the mappers' rays against the exact ones");
+  }
+
+  // Cell scalars 0 below y = 0.5 and 1 above, maximum intensity, seen
+  // straight down z (parallel; every matrix entry dyadic, so the middle
+  // pixel row's rays lie exactly in y = 0.5, in both frames).
+  vtkNew<vtkImageData> grid;
+  grid->SetDimensions(5, 5, 5);
+  grid->SetSpacing(0.25, 0.25, 0.25);
+  vtkNew<vtkDoubleArray> c;
+  c->SetName("c");
+  for (vtkIdType id = 0; id < grid->GetNumberOfCells(); ++id)
+  {
+    c->InsertNextValue((id / 4) % 4 >= 2 ? 1.0 : 0.0); // voxel row j = (id / 4) % 4
+  }
+  grid->GetCellData()->SetScalars(c);
+  auto property = MakeProperty(1.0);
+  property->GetRGBTransferFunction(0)->AddRGBPoint(0.0, 0.0, 0.0, 1.0);
+  property->GetRGBTransferFunction(0)->AddRGBPoint(1.0, 1.0, 0.0, 0.0);
+  property->GetScalarOpacity(0)->AddPoint(0.0, 0.5);
+  property->GetScalarOpacity(0)->AddPoint(1.0, 0.5);
+  vtkNew<vtkCamera> camera;
+  camera->ParallelProjectionOn();
+  camera->SetPosition(0.5, 0.5, 4.0);
+  camera->SetFocalPoint(0.5, 0.5, 0.5);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  camera->SetParallelScale(0.75);
+  camera->SetClippingRange(2.0, 6.0);
+  const int n = 33; // odd: row 16's rays are at y = 0.5
+  for (bool match : { false, true })
+  {
+    vtkNew<vtkTetVolumeReference> ref;
+    ref->SetInputData(grid);
+    ref->SetScalarMode(VTK_SCALAR_MODE_USE_CELL_DATA);
+    ref->SetBlendMode(vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND);
+    ref->SetProperty(property);
+    ref->SetCamera(camera);
+    ref->SetSize(n, n);
+    ref->SetMatchMapperRounding(match);
+    Check(ref->Render() == 1, "(i) Render the tie");
+    // Rays along -z: rayE1 = (0, -1, 0), below the plane; the exact rays'
+    // tie-break moves them along +y.
+    const int side = match ? 15 : 17;
+    int same = 0, other = 0;
+    for (int i = 10; i <= 22; ++i)
+    {
+      double row[4], below[4], above[4];
+      GetPixel(ref->GetOutput(), i, 16, row);
+      GetPixel(ref->GetOutput(), i, 15, below);
+      GetPixel(ref->GetOutput(), i, 17, above);
+      const double* expected = side == 15 ? below : above;
+      const double* unexpected = side == 15 ? above : below;
+      same += std::equal(row, row + 4, expected);
+      other += std::equal(row, row + 4, unexpected);
+    }
+    const std::string what = match ? "(i) mappers' rays" : "(i) exact rays";
+    Check(same == 13 && other == 0, what + ": the tie row takes row " + std::to_string(side) +
+        "'s cells (" + std::to_string(same) + " of 13 pixels)");
+  }
+}
 } // anonymous namespace
 
 int TestTetVolumeReference(int, char*[])
@@ -779,6 +883,7 @@ int TestTetVolumeReference(int, char*[])
   TestMIP();
   TestBadInput();
   TestComposite();
+  TestMatchMapperRounding();
   if (Failures > 0)
   {
     std::cerr << Failures << " check(s) failed.\n";

@@ -105,3 +105,24 @@ def test_cli_bad_mesh_name_is_one_line(run_cli, data_dir):
     assert result.returncode == 1
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1 and "nosuchmesh" in lines[0] and "Traceback" not in result.stderr
+
+
+# Scenes of seed 1 whose rays lie within float rounding of a plane of faces
+# across which the scalar jumps (23: LOX post and 269: post.vtk along an axis
+# through a vertex, cell scalars; 197: Blunt Fin along z in its boundary
+# plane y = 0, maximum intensity).  Against the exact pixel rays the mappers
+# were 89, 23 and 125/255 off there; the reference casts their float rays
+# (MatchMapperRounding) and breaks exact ties as their walk does.
+TIES = (23, 197, 269)
+
+
+@needs_display
+@pytest.mark.parametrize("index", TIES)
+def test_ties_broken_as_the_mappers_do(loader, index):
+    from tetvolume import sweep
+
+    scene = sweep.make_scene(1, index, loader)
+    results = sweep.run([scene], loader)
+    for r in results:
+        assert r["max"] <= 1.0, (f"{r['method']}: {r['psnr']:.1f} dB, {r['max']:.0f}/255; "
+                                 f"{scene.describe()}; {scene.command()}")
