@@ -58,6 +58,8 @@ public:
     vtkMTimeType Mesh = 0;
     vtkIdType Tet = -1;
     glm::dvec3 Moved = glm::dvec3(0.0);
+    vtkIdType OtherTet = -1; // the other side of a seam: Moved mirrored at the eye
+    glm::dvec3 OtherMoved = glm::dvec3(0.0);
   } Start;
 
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
@@ -266,6 +268,9 @@ struct vtkGPUTetraRayCastMapper::Frame
   int StartTet = -1; // an eye on the boundary: where each ray's start walk begins
   glm::vec3 StartPoint = glm::vec3(0.0f);
   glm::ivec4 StartVertices = glm::ivec4(0);
+  int OtherStartTet = -1; // where a ray's start walk begins if the first leaves the mesh
+  glm::vec3 OtherStartPoint = glm::vec3(0.0f);
+  glm::ivec4 OtherStartVertices = glm::ivec4(0);
   glm::dmat4 AbsMVP; // for the entry pass's bound on its window positions' rounding
   int MaxSteps = 0;
   int Current = 0; // WalkFBO[Current]: the accumulated colour and the state
@@ -377,6 +382,21 @@ void vtkGPUTetraRayCastMapper::ComputeRayStarts(vtkCamera* camera, Frame& frame)
       double moved[3];
       cache.Tet = this->Mesh->NudgeOffBoundary(eyeData, 5e-6 * size, moved);
       cache.Moved = glm::dvec3(moved[0], moved[1], moved[2]);
+      // An eye on a seam of duplicated points (O-grids) is on the boundary
+      // of the mesh on both sides; a ray to the side Moved is not on leaves
+      // the mesh through the seam on its way to the near plane, and entering
+      // again through the seam's other copy, exactly at the eye, lost parts
+      // of pictures.  Its start walk begins on that side instead: the same
+      // offset from the eye, mirrored (outside the mesh, so unused, for an
+      // eye on an outer face).
+      cache.OtherTet = -1;
+      if (cache.Tet >= 0)
+      {
+        const glm::dvec3 eye(eyeData[0], eyeData[1], eyeData[2]);
+        cache.OtherMoved = 2.0 * eye - cache.Moved;
+        const double other[3] = { cache.OtherMoved.x, cache.OtherMoved.y, cache.OtherMoved.z };
+        cache.OtherTet = this->Mesh->FindTet(other);
+      }
       cache.Eye = frames.EyeData;
       cache.Mesh = this->Mesh->GetMTime();
     }
@@ -388,6 +408,14 @@ void vtkGPUTetraRayCastMapper::ComputeRayStarts(vtkCamera* camera, Frame& frame)
       frame.StartPoint = glm::vec3((cache.Moved - center) / this->Buffers->GetScale());
       const auto& v = this->Mesh->GetTets()[frame.StartTet];
       frame.StartVertices = glm::ivec4(v[0], v[1], v[2], v[3]);
+      frame.OtherStartTet = static_cast<int>(cache.OtherTet);
+      if (frame.OtherStartTet >= 0)
+      {
+        frame.OtherStartPoint =
+          glm::vec3((cache.OtherMoved - center) / this->Buffers->GetScale());
+        const auto& o = this->Mesh->GetTets()[frame.OtherStartTet];
+        frame.OtherStartVertices = glm::ivec4(o[0], o[1], o[2], o[3]);
+      }
     }
     frame.EyeTet = frames.Eye.w > 0.0
       ? static_cast<int>(this->Mesh->FindTet(eyeData, gl.EyeTetHint))
@@ -518,6 +546,13 @@ void vtkGPUTetraRayCastMapper::RunWalkPass(Frame& frame, bool fromEye)
   const int sv23[2] = { sv.z, sv.w };
   walk->SetUniform2i("tetStartVertices01", sv01);
   walk->SetUniform2i("tetStartVertices23", sv23);
+  walk->SetUniform3f("tetOtherStartPoint", glm::value_ptr(frame.OtherStartPoint));
+  walk->SetUniformi("tetOtherStartTet", frame.OtherStartTet);
+  const glm::ivec4& ov = frame.OtherStartVertices;
+  const int ov01[2] = { ov.x, ov.y };
+  const int ov23[2] = { ov.z, ov.w };
+  walk->SetUniform2i("tetOtherStartVertices01", ov01);
+  walk->SetUniform2i("tetOtherStartVertices23", ov23);
   walk->SetUniformi("tetMaxSteps", frame.MaxSteps);
   walk->SetUniformf("tetOpacityThreshold", static_cast<float>(this->OpacityThreshold));
   walk->SetUniformf("tetPeelTolerance", static_cast<float>(TET_PEEL_TOLERANCE));

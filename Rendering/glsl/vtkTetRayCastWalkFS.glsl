@@ -29,6 +29,10 @@ uniform vec3 tetStartPoint;          // ray first walks from this point inside t
                                      // to its own near-plane point (tetLocate)
 uniform ivec2 tetStartVertices01;    // its vertices, positively oriented
 uniform ivec2 tetStartVertices23;
+uniform int tetOtherStartTet;        // >= 0: the eye is on a seam, and a ray whose walk
+uniform vec3 tetOtherStartPoint;     // from tetStartPoint leaves the mesh walks from this
+uniform ivec2 tetOtherStartVertices01; // point, on the seam's other side, instead
+uniform ivec2 tetOtherStartVertices23;
 uniform int tetMaxSteps;
 uniform float tetOpacityThreshold;
 uniform mat3 tetLengthMatrix;        // normalized mesh frame -> world, linear part / scale
@@ -218,9 +222,10 @@ void main()
   // eye on the boundary to rounding is no safe start: the ray first walks
   // from a point well inside the mesh to its near-plane point, and starts
   // from the tet holding that.  Where that walk leaves the mesh (through a
-  // seam of duplicated points, say), the ray starts in the eye tet as any,
-  // or, with the eye outside the mesh, at the next entry pass, from where
-  // the walk left.
+  // seam of duplicated points, say), it walks again from the mirrored
+  // point on the seam's other side; where that fails too, the ray starts in
+  // the eye tet as any, or, with the eye outside the mesh, at the next entry
+  // pass, from where the walk left.
   tet = tetEyeTet;
   ivec4 ids = ivec4(tetEyeVertices01, tetEyeVertices23);
   if (tetStartTet >= 0)
@@ -229,6 +234,15 @@ void main()
     ivec4 located = ivec4(tetStartVertices01, tetStartVertices23);
     float leaveT;
     int found = tetLocate(tetStartTet, located, leaveT);
+    if (found < 0 && tetOtherStartTet >= 0)
+    {
+      tetSetRay(tetOtherStartPoint, origin - tetOtherStartPoint);
+      ivec4 other = ivec4(tetOtherStartVertices01, tetOtherStartVertices23);
+      float otherLeaveT;
+      int otherFound = tetLocate(tetOtherStartTet, other, otherLeaveT);
+      found = otherFound >= 0 ? otherFound : found;
+      located = otherFound >= 0 ? other : located;
+    }
     tetSetRay(origin, direction);
     if (found >= 0)
     {
