@@ -114,11 +114,15 @@ def test_cli_bad_mesh_name_is_one_line(run_cli, data_dir):
 # were 89, 23 and 125/255 off there; the reference casts their float rays
 # (MatchMapperRounding) and breaks exact ties as their walk does.
 TIES = (23, 197, 269)
+# Eyes exactly on a seam of duplicated points (99: post.vtk, 123: LOX post),
+# where the ray caster left parts of the picture dark (67 and 33/255): its
+# rays that the start walk loses through the seam start from its other side.
+SEAMS = (99, 123)
 
 
 @needs_display
-@pytest.mark.parametrize("index", TIES)
-def test_ties_broken_as_the_mappers_do(loader, index):
+@pytest.mark.parametrize("index", TIES + SEAMS)
+def test_former_limits_within_1_of_255(loader, index):
     from tetvolume import sweep
 
     scene = sweep.make_scene(1, index, loader)
