@@ -230,18 +230,27 @@ void main()
   ivec4 ids = ivec4(tetEyeVertices01, tetEyeVertices23);
   if (tetStartTet >= 0)
   {
-    tetSetRay(tetStartPoint, origin - tetStartPoint);
+    // From tetStartPoint, then, for a ray that walk loses with the eye on
+    // a seam, from tetOtherStartPoint: two rounds of one loop, not a second
+    // call under a branch, which a software rasterizer runs (masked) for
+    // every ray of an eye inside, where a loop ends once no ray needs it.
     ivec4 located = ivec4(tetStartVertices01, tetStartVertices23);
-    float leaveT;
-    int found = tetLocate(tetStartTet, located, leaveT);
-    if (found < 0 && tetOtherStartTet >= 0)
+    float leaveT = 0.0;
+    int found = -1;
+    for (int attempt = 0; attempt < 2; ++attempt)
     {
-      tetSetRay(tetOtherStartPoint, origin - tetOtherStartPoint);
-      ivec4 other = ivec4(tetOtherStartVertices01, tetOtherStartVertices23);
-      float otherLeaveT;
-      int otherFound = tetLocate(tetOtherStartTet, other, otherLeaveT);
-      found = otherFound >= 0 ? otherFound : found;
-      located = otherFound >= 0 ? other : located;
+      bool other = attempt > 0;
+      vec3 start = other ? tetOtherStartPoint : tetStartPoint;
+      ivec4 tried = other ? ivec4(tetOtherStartVertices01, tetOtherStartVertices23) : located;
+      float left;
+      tetSetRay(start, origin - start);
+      found = tetLocate(other ? tetOtherStartTet : tetStartTet, tried, left);
+      leaveT = other ? leaveT : left; // a resume (below) is from the first walk
+      located = found >= 0 ? tried : located;
+      if (found >= 0 || tetOtherStartTet < 0)
+      {
+        break;
+      }
     }
     tetSetRay(origin, direction);
     if (found >= 0)
