@@ -6,7 +6,10 @@ whatever else was swept.  A scene is one mesh, one camera, perspective or
 parallel, composite or maximum intensity, point or cell scalars and a small
 window (64 to 96 px, odd or even), rendered by ``vtkGPUTetraRayCastMapper``
 and ``vtkGPUCellProjectionMapper`` and compared over black, channel by
-channel, with ``vtkTetVolumeReference`` (exact, double precision).
+channel, with ``vtkTetVolumeReference`` (exact, double precision, along the
+mappers' own float rays: ``MatchMapperRounding``, so that a ray within float
+rounding of a plane of faces falls on the side theirs does; ``--exact-rays``
+for the exact pixel rays).
 
 Camera kinds (scene I has kind ``KINDS[I % 6]``):
 
