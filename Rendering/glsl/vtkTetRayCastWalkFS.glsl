@@ -30,6 +30,10 @@ uniform vec3 tetStartPoint;          // ray first walks from this point inside t
                                      // to its own near-plane point (tetLocate)
 uniform ivec2 tetStartVertices01;    // its vertices, positively oriented
 uniform ivec2 tetStartVertices23;
+uniform int tetOtherStartTet;        // >= 0: the eye is on a seam, and a ray whose walk
+uniform vec3 tetOtherStartPoint;     // from tetStartPoint leaves the mesh walks from this
+uniform ivec2 tetOtherStartVertices01; // point, on the seam's other side, instead
+uniform ivec2 tetOtherStartVertices23;
 uniform int tetMaxSteps;
 uniform float tetOpacityThreshold;
 uniform mat3 tetLengthMatrix;        // normalized mesh frame -> world, linear part / scale
@@ -235,17 +239,36 @@ void main()
   // eye on the boundary to rounding is no safe start: the ray first walks
   // from a point well inside the mesh to its near-plane point, and starts
   // from the tet holding that.  Where that walk leaves the mesh (through a
-  // seam of duplicated points, say), the ray starts in the eye tet as any,
-  // or, with the eye outside the mesh, at the next entry pass, from where
-  // the walk left.
+  // seam of duplicated points, say), it walks again from the mirrored
+  // point on the seam's other side; where that fails too, the ray starts in
+  // the eye tet as any, or, with the eye outside the mesh, at the next entry
+  // pass, from where the walk left.
   tet = tetEyeTet;
   ivec4 ids = ivec4(tetEyeVertices01, tetEyeVertices23);
   if (tetStartTet >= 0)
   {
-    tetSetRay(tetStartPoint, origin - tetStartPoint);
+    // From tetStartPoint, then, for a ray that walk loses with the eye on
+    // a seam, from tetOtherStartPoint: two rounds of one loop, not a second
+    // call under a branch, which a software rasterizer runs (masked) for
+    // every ray of an eye inside, where a loop ends once no ray needs it.
     ivec4 located = ivec4(tetStartVertices01, tetStartVertices23);
-    float leaveT;
-    int found = tetLocate(tetStartTet, located, leaveT);
+    float leaveT = 0.0;
+    int found = -1;
+    for (int attempt = 0; attempt < 2; ++attempt)
+    {
+      bool other = attempt > 0;
+      vec3 start = other ? tetOtherStartPoint : tetStartPoint;
+      ivec4 tried = other ? ivec4(tetOtherStartVertices01, tetOtherStartVertices23) : located;
+      float left;
+      tetSetRay(start, origin - start);
+      found = tetLocate(other ? tetOtherStartTet : tetStartTet, tried, left);
+      leaveT = other ? leaveT : left; // a resume (below) is from the first walk
+      located = found >= 0 ? tried : located;
+      if (found >= 0 || tetOtherStartTet < 0)
+      {
+        break;
+      }
+    }
     tetSetRay(origin, direction);
     if (found >= 0)
     {
