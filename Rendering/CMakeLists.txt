@@ -3,6 +3,7 @@ set(tetvolume_shaders
   glsl/vtkTetCommon.glsl
   glsl/vtkTetSideTests.glsl
   glsl/vtkTetPreIntegration.glsl
+  glsl/vtkTetShading.glsl
   glsl/vtkTetRayCastEntryVS.glsl
   glsl/vtkTetRayCastEntryFS.glsl
   glsl/vtkTetRayCastWalkFS.glsl
@@ -64,6 +65,7 @@ set(private_classes
   vtkTetRayCastEntryMask
   vtkTetScalarMerge
   vtkTetSegmentIntegral
+  vtkTetLighting
   )
 set(private_headers
   vtkTetGLM.h

@@ -18,6 +18,7 @@
 #include "vtkTetCompositePass.h"
 #include "vtkTetFrame.h"
 #include "vtkTetGLUtilities.h"
+#include "vtkTetLighting.h"
 #include "vtkTetMesh.h"
 #include "vtkTetMeshBuffers.h"
 #include "vtkTetOpaqueDepth.h"
@@ -420,6 +421,7 @@ void vtkGPUCellProjectionMapper::RenderVolume(
   vtkTetGLUtilities::SetUniformMatrix(draw, "tetMVP", mvp);
   frames.SetRayUniforms(draw);
   frames.SetLengthUniforms(draw);
+  this->GetLighting().SetUniforms(draw, frames);
   draw->SetUniform4f("tetEye", glm::value_ptr(eye));
   draw->SetUniformf("tetGrowPixels", gl.GrowPixels);
   gl.EmptyVAO->Bind();

@@ -16,6 +16,7 @@
 #include "vtkTetCompositePass.h"
 #include "vtkTetFrame.h"
 #include "vtkTetGLUtilities.h"
+#include "vtkTetLighting.h"
 #include "vtkTetMesh.h"
 #include "vtkTetMeshBuffers.h"
 #include "vtkTetOpaqueDepth.h"
@@ -505,6 +506,7 @@ void vtkGPUTetraRayCastMapper::RunWalkPass(Frame& frame, bool fromEye)
   walk->SetUniformi("tetOpaqueDepth", gl.OpaqueDepth->GetTextureUnit());
   frame.Transforms.SetRayUniforms(walk);
   frame.Transforms.SetLengthUniforms(walk);
+  this->GetLighting().SetUniforms(walk, frame.Transforms);
   walk->SetUniformi("tetEyeTet", frame.EyeTet);
   const glm::ivec4& ev = frame.EyeVertices;
   const int ev01[2] = { ev.x, ev.y };

@@ -8,6 +8,7 @@
 
 #include "vtkTetCommon.h"
 #include "vtkTetPreIntegration.h"
+#include "vtkTetShading.h"
 #include "vtkTetSharedConstantsGLSL.h"
 #include "vtkTetSideTests.h"
 
@@ -84,6 +85,7 @@ std::string vtkTetGLUtilities::ComposeShader(const char* source, const std::stri
   vtkShaderProgram::Substitute(s, "//TET::Common", vtkTetCommon);
   vtkShaderProgram::Substitute(s, "//TET::SideTests", vtkTetSideTests);
   vtkShaderProgram::Substitute(s, "//TET::PreIntegration", vtkTetPreIntegration);
+  vtkShaderProgram::Substitute(s, "//TET::Shading", vtkTetShading);
   return s;
 }
 

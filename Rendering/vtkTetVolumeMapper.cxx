@@ -14,6 +14,7 @@
 #include "vtkPoints.h"
 #include "vtkRenderer.h"
 #include "vtkTetGLUtilities.h"
+#include "vtkTetLighting.h"
 #include "vtkTetMesh.h"
 #include "vtkTetMeshBuffers.h"
 #include "vtkTetPreIntegrationTable.h"
@@ -23,6 +24,7 @@
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -33,6 +35,7 @@ vtkTetVolumeMapper::vtkTetVolumeMapper()
   this->TransferFunction = vtkSmartPointer<vtkTetTransferFunction>::New();
   this->Table = vtkSmartPointer<vtkTetPreIntegrationTable>::New();
   this->Buffers = vtkSmartPointer<vtkTetMeshBuffers>::New();
+  this->Lighting.reset(new vtkTetLighting);
   // Mesh preparation is the long part of a first frame: it is the mapper's
   // progress (ProgressEvent, GetProgress()).
   vtkNew<vtkCallbackCommand> forward;
@@ -72,7 +75,8 @@ std::string vtkTetVolumeMapper::ComposeShader(const char* source, const std::str
 std::string vtkTetVolumeMapper::GetShaderVariant() const
 {
   const bool mip = this->BlendMode == vtkUnstructuredGridVolumeMapper::MAXIMUM_INTENSITY_BLEND;
-  return this->Buffers->GetShaderDefines() + (mip ? "#define TET_MAXIMUM_INTENSITY\n" : "");
+  return this->Buffers->GetShaderDefines() + (mip ? "#define TET_MAXIMUM_INTENSITY\n" : "") +
+    this->Lighting->GetDefines();
 }
 
 //------------------------------------------------------------------------------
@@ -306,6 +310,16 @@ void vtkTetVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     return;
   }
   this->RenderProblemReported = false;
+  this->Lighting->Update(ren, vol->GetProperty(),
+    this->BlendMode == vtkUnstructuredGridVolumeMapper::COMPOSITE_BLEND, this->CellScalars,
+    std::max(std::abs(this->ScalarRange[0]), std::abs(this->ScalarRange[1])));
+  if (this->Lighting->GetNumberOfIgnoredLights() > 0)
+  {
+    this->ReportRenderProblem("shading uses the first " +
+        std::to_string(vtkTetLighting::MaxLights) + " switched-on lights; " +
+        std::to_string(this->Lighting->GetNumberOfIgnoredLights()) + " more are left out",
+      true);
+  }
   this->RenderVolume(ren, vol, context);
   this->LastInputError.clear();
   this->LastFrameMilliseconds = 1000.0 * (vtkTimerLog::GetUniversalTime() - start);

@@ -25,12 +25,14 @@
 #include "vtkSmartPointer.h"             // For ivars
 #include "vtkUnstructuredGridVolumeMapper.h"
 
+#include <memory> // For std::unique_ptr
 #include <string> // For std::string
 #include <vector> // For std::vector
 
 class vtkDataArray;
 class vtkDataSet;
 class vtkOpenGLRenderWindow;
+class vtkTetLighting;
 class vtkTetMesh;
 class vtkTetMeshBuffers;
 class vtkTetPreIntegrationTable;
@@ -160,6 +162,9 @@ protected:
    */
   std::string GetShaderVariant() const;
 
+  /** This frame's lighting (vtkTetLighting), up to date in RenderVolume(). */
+  const vtkTetLighting& GetLighting() const { return *this->Lighting; }
+
   /** Say an input problem once (until the input changes), not every frame. */
   void ReportInputError(const std::string& message);
 
@@ -180,6 +185,7 @@ protected:
   vtkSmartPointer<vtkTetTransferFunction> TransferFunction;
   vtkSmartPointer<vtkTetPreIntegrationTable> Table;
   vtkSmartPointer<vtkTetMeshBuffers> Buffers;
+  std::unique_ptr<vtkTetLighting> Lighting;
 
   int VectorMode = MAGNITUDE;
   int VectorComponent = 0;

@@ -13,6 +13,8 @@
 #include "vtkFloatArray.h"
 #include "vtkGenericCell.h"
 #include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
@@ -779,6 +781,9 @@ bool PerturbedInside(const glm::dvec3& inwardNormal)
 struct Segment
 {
   double TIn, TOut, SIn, SOut;
+  // Shading: the segment's colour c(s) becomes c(s) A + B.
+  glm::dvec3 A{ 1.0 };
+  glm::dvec3 B{ 0.0 };
   bool operator<(const Segment& o) const
   {
     if (this->TIn != o.TIn)
@@ -796,6 +801,118 @@ struct Segment
     return this->SOut < o.SOut;
   }
 };
+
+//------------------------------------------------------------------------------
+// Blinn-Phong lighting with a tet's constant gradient as the normal (see the
+// class documentation): the factors A and B of its segments.
+struct ShadeModel
+{
+  struct Light
+  {
+    glm::dvec3 ToLight;
+    glm::dvec3 Diffuse;  // Diffuse * intensity * colour
+    glm::dvec3 Specular; // Specular * intensity * colour
+  };
+  bool On = false;
+  bool TwoSided = true;
+  double Ambient = 0.0;
+  double Power = 1.0;
+  double FlatBelow = 0.0; // a tet whose scalars differ by at most this is unlit
+  std::vector<Light> Lights;
+
+  void Build(vtkVolumeProperty* property, vtkLightCollection* lights, vtkCamera* camera,
+    bool twoSided, double scalarScale)
+  {
+    this->TwoSided = twoSided;
+    this->Ambient = property->GetAmbient(0);
+    this->Power = property->GetSpecularPower(0);
+    this->FlatBelow = 1e-4 * scalarScale;
+    const double kd = property->GetDiffuse(0);
+    const double ks = property->GetSpecular(0);
+    this->Lights.clear();
+    auto add = [&](const glm::dvec3& position, const glm::dvec3& focal, double intensity,
+                 const glm::dvec3& diffuse, const glm::dvec3& specular) {
+      const glm::dvec3 d = position - focal;
+      if (glm::dot(d, d) > 0.0 && intensity != 0.0)
+      {
+        this->Lights.push_back(
+          { glm::normalize(d), kd * intensity * diffuse, ks * intensity * specular });
+      }
+    };
+    if (lights)
+    {
+      vtkCollectionSimpleIterator it;
+      lights->InitTraversal(it);
+      while (vtkLight* light = lights->GetNextLight(it))
+      {
+        if (!light->GetSwitch())
+        {
+          continue;
+        }
+        double p[3], f[3], dc[3], sc[3];
+        light->GetTransformedPosition(p);
+        light->GetTransformedFocalPoint(f);
+        light->GetDiffuseColor(dc);
+        light->GetSpecularColor(sc);
+        add(glm::dvec3(p[0], p[1], p[2]), glm::dvec3(f[0], f[1], f[2]), light->GetIntensity(),
+          glm::dvec3(dc[0], dc[1], dc[2]), glm::dvec3(sc[0], sc[1], sc[2]));
+      }
+    }
+    if (this->Lights.empty() && !(lights && lights->GetNumberOfItems() > 0))
+    {
+      double p[3], f[3];
+      camera->GetPosition(p);
+      camera->GetFocalPoint(f);
+      add(glm::dvec3(p[0], p[1], p[2]), glm::dvec3(f[0], f[1], f[2]), 1.0, glm::dvec3(1.0),
+        glm::dvec3(1.0));
+    }
+    this->On = true;
+  }
+
+  // toEye: unit, from the segment toward the eye along the ray.
+  void Factors(const glm::dvec3& gradient, double spread, const glm::dvec3& toEye, glm::dvec3& a,
+    glm::dvec3& b) const
+  {
+    a = glm::dvec3(1.0);
+    b = glm::dvec3(0.0);
+    const double g = glm::length(gradient);
+    if (!(spread > this->FlatBelow) || !(g > 0.0) || !std::isfinite(g))
+    {
+      return;
+    }
+    glm::dvec3 n = -gradient / g;
+    if (this->TwoSided && glm::dot(n, toEye) < 0.0)
+    {
+      n = -n;
+    }
+    a = glm::dvec3(this->Ambient);
+    for (const Light& l : this->Lights)
+    {
+      a += l.Diffuse * std::max(glm::dot(n, l.ToLight), 0.0);
+      const glm::dvec3 h = l.ToLight + toEye;
+      const double hl = glm::length(h);
+      const double nh = hl > 0.0 ? std::max(glm::dot(n, h) / hl, 0.0) : 0.0;
+      b += l.Specular * (nh > 0.0 ? std::pow(nh, this->Power) : 0.0);
+    }
+  }
+};
+
+// The scalar gradient of a tet (world points p, scalars s), and the spread
+// of its scalars.
+glm::dvec3 TetGradient(const glm::dvec3 p[4], const double s[4], double& spread)
+{
+  const glm::dvec3 e1 = p[1] - p[0];
+  const glm::dvec3 e2 = p[2] - p[0];
+  const glm::dvec3 e3 = p[3] - p[0];
+  const double d1 = s[1] - s[0];
+  const double d2 = s[2] - s[0];
+  const double d3 = s[3] - s[0];
+  spread = std::max(std::max(std::abs(d1), std::abs(d2)),
+    std::max(std::abs(d3), std::max(std::abs(s[2] - s[1]), std::max(std::abs(s[3] - s[1]),
+                                                             std::abs(s[3] - s[2])))));
+  const double det = glm::dot(e1, glm::cross(e2, e3));
+  return (d1 * glm::cross(e2, e3) + d2 * glm::cross(e3, e1) + d3 * glm::cross(e1, e2)) / det;
+}
 
 struct PixelBox
 {
@@ -1016,8 +1133,8 @@ bool ClipRayToTet(const glm::dvec3 p[4], const glm::dvec3& origin, const glm::dv
 
 // A pixel's colour from its ray's segments (sorted here): the largest
 // scalar's colour for maximum intensity, else composited front to back.
-void CompositeSegments(std::vector<Segment>& segments, bool mip, const TransferModel& model,
-  double rayLength, double rgba[4])
+void CompositeSegments(std::vector<Segment>& segments, bool mip, bool shade,
+  const TransferModel& model, double rayLength, double rgba[4])
 {
   for (int k = 0; k < 4; ++k)
   {
@@ -1059,6 +1176,10 @@ void CompositeSegments(std::vector<Segment>& segments, bool mip, const TransferM
       }
       double seg[4];
       model.Integrate(s.SIn, s.SOut, (s.TOut - s.TIn) * rayLength, seg);
+      for (int k = 0; k < 3 && shade; ++k)
+      {
+        seg[k] = std::min(s.A[k] * seg[k] + s.B[k] * seg[3], seg[3]);
+      }
       const double remaining = 1.0 - rgba[3];
       rgba[0] += remaining * seg[0];
       rgba[1] += remaining * seg[1];
@@ -1154,6 +1275,20 @@ void vtkTetVolumeReference::SetVolumeMatrix(vtkMatrix4x4* matrix)
 vtkMatrix4x4* vtkTetVolumeReference::GetVolumeMatrix()
 {
   return this->VolumeMatrix;
+}
+
+void vtkTetVolumeReference::SetLights(vtkLightCollection* lights)
+{
+  if (this->Lights != lights)
+  {
+    this->Lights = lights;
+    this->Modified();
+  }
+}
+
+vtkLightCollection* vtkTetVolumeReference::GetLights()
+{
+  return this->Lights;
 }
 
 vtkImageData* vtkTetVolumeReference::GetOutput()
@@ -1378,6 +1513,29 @@ int vtkTetVolumeReference::Render()
   TransferModel model;
   model.Build(this->Property, this->OpacityConvention);
 
+  // Shading: each tet's gradient and the spread of its scalars.
+  ShadeModel shading;
+  std::vector<glm::dvec4> gradients;
+  if (this->Property->GetShade(0) && !mip && usePoints)
+  {
+    double scalarScale = 0.0;
+    for (double v : values)
+    {
+      scalarScale = std::isfinite(v) ? std::max(scalarScale, std::abs(v)) : scalarScale;
+    }
+    shading.Build(this->Property, this->Lights, this->Camera, this->TwoSidedLighting, scalarScale);
+    gradients.resize(tets.size());
+    for (std::size_t t = 0; t < tets.size(); ++t)
+    {
+      const std::array<vtkIdType, 4>& ids = tets[t];
+      const glm::dvec3 p[4] = { world[ids[0]], world[ids[1]], world[ids[2]], world[ids[3]] };
+      const double sv[4] = { values[ids[0]], values[ids[1]], values[ids[2]], values[ids[3]] };
+      double spread = 0.0;
+      const glm::dvec3 g = TetGradient(p, sv, spread);
+      gradients[t] = glm::dvec4(g, spread);
+    }
+  }
+
   // Each pixel's candidate tets: those whose screen box holds its centre.
   std::vector<std::int64_t> offsets;
   const std::vector<std::uint32_t> candidates = BinTetsByPixel(tets, clip, width, height, offsets);
@@ -1405,6 +1563,7 @@ int vtkTetVolumeReference::Render()
       const glm::dvec3 origin = glm::dvec3(nearH) / nearH.w;
       const glm::dvec3 direction = glm::dvec3(farH) / farH.w - origin;
       const double rayLength = glm::length(direction);
+      const glm::dvec3 toEye = -direction / rayLength;
 
       segments.clear();
       for (std::int64_t c = offsets[pixel]; c < offsets[pixel + 1]; ++c)
@@ -1431,12 +1590,16 @@ int vtkTetVolumeReference::Render()
         {
           s.SIn = s.SOut = values[tetCells[t]];
         }
+        if (shading.On)
+        {
+          shading.Factors(glm::dvec3(gradients[t]), gradients[t].w, toEye, s.A, s.B);
+        }
         segments.push_back(s);
       }
       segmentCount += static_cast<vtkIdType>(segments.size());
 
       double rgba[4];
-      CompositeSegments(segments, mip, model, rayLength, rgba);
+      CompositeSegments(segments, mip, shading.On, model, rayLength, rgba);
       for (int k = 0; k < 4; ++k)
       {
         out[4 * pixel + k] = static_cast<float>(rgba[k]);
@@ -1498,6 +1661,8 @@ void vtkTetVolumeReference::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Property: " << this->Property.Get() << "\n";
   os << indent << "Camera: " << this->Camera.Get() << "\n";
   os << indent << "VolumeMatrix: " << this->VolumeMatrix.Get() << "\n";
+  os << indent << "Lights: " << this->Lights.Get() << "\n";
+  os << indent << "TwoSidedLighting: " << this->TwoSidedLighting << "\n";
   os << indent << "Size: " << this->Size[0] << " x " << this->Size[1] << "\n";
   os << indent << "OpacityConvention: " << this->OpacityConvention << "\n";
   os << indent << "BlendMode: " << this->BlendMode << "\n";

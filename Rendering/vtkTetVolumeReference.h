@@ -27,9 +27,22 @@
  * in order of entry.  This does not depend on the mesh's connectivity, so
  * non-convex meshes, holes and a camera inside the mesh need nothing special.
  *
+ * Shading (vtkVolumeProperty::GetShade of component 0, composite blend,
+ * point scalars) lights the emitted colour with the tet's constant scalar
+ * gradient as the normal: c(s) becomes c(s) A + B along the whole segment,
+ * with A = Ambient + sum Diffuse I_l D_l max(n.L_l, 0) and
+ * B = sum Specular I_l S_l max(n.H_l, 0)^SpecularPower (Blinn-Phong; I_l,
+ * D_l, S_l a light's intensity, diffuse and specular colours; L_l toward
+ * it, H_l halfway between L_l and the eye along the ray; n = -grad s / |grad s|,
+ * turned toward the eye with two-sided lighting), so the segment's
+ * integral is A C + B (1 - T(L)), exactly; its colour is then clamped to
+ * its opacity.  A tet whose four scalars differ by at most 1e-4 of the
+ * largest scalar magnitude of the input is unlit (no trustworthy normal).
+ * Lights are directional, along their transformed position to focal point.
+ *
  * The output is premultiplied RGBA over transparent black, one float per
- * channel, row 0 at the bottom (as glReadPixels).  Shading, gradient opacity
- * and multi-component transfer functions are not modelled.
+ * channel, row 0 at the bottom (as glReadPixels).  Gradient opacity and
+ * multi-component transfer functions are not modelled.
  */
 
 #ifndef vtkTetVolumeReference_h
@@ -42,6 +55,7 @@
 class vtkCamera;
 class vtkDataSet;
 class vtkImageData;
+class vtkLightCollection;
 class vtkMatrix4x4;
 class vtkVolumeProperty;
 
@@ -126,6 +140,27 @@ public:
 
   ///@{
   /**
+   * The lights shading uses (see above), read at each Render() as they are
+   * (render the renderer they come from once first, so that headlights and
+   * camera lights follow its camera); nullptr or no switched-on light, the
+   * default, means a white headlight of intensity 1, as a renderer creates.
+   */
+  void SetLights(vtkLightCollection* lights);
+  vtkLightCollection* GetLights();
+  ///@}
+
+  ///@{
+  /**
+   * Whether the normal turns toward the eye (vtkRenderer::TwoSidedLighting,
+   * on by default there and here).
+   */
+  vtkSetMacro(TwoSidedLighting, bool);
+  vtkGetMacro(TwoSidedLighting, bool);
+  vtkBooleanMacro(TwoSidedLighting, bool);
+  ///@}
+
+  ///@{
+  /**
    * The image width and height in pixels (128 x 128 by default).
    */
   vtkSetVector2Macro(Size, int);
@@ -185,6 +220,8 @@ protected:
   vtkSmartPointer<vtkVolumeProperty> Property;
   vtkSmartPointer<vtkCamera> Camera;
   vtkSmartPointer<vtkMatrix4x4> VolumeMatrix;
+  vtkSmartPointer<vtkLightCollection> Lights;
+  bool TwoSidedLighting = true;
   char* ScalarArrayName = nullptr;
   int ScalarMode;
   int VectorComponent = -1;

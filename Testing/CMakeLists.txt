@@ -25,6 +25,7 @@ set(tetvolume_cxx_tests
   TestTetHeadlessRenderWindow
 
   TestGPUCellProjectionWatertight
+  TestTetVolumeShading
   )
 set(tetvolume_test_sources)
 foreach (test IN LISTS tetvolume_cxx_tests)

@@ -8,6 +8,7 @@
 //TET::Common
 //TET::SideTests
 //TET::PreIntegration
+//TET::Shading
 uniform mat3 tetLengthMatrix; // normalized mesh frame -> world, linear part / scale
 uniform float tetLengthScale; // that scale
 flat in ivec4 tetIds; // the vertex ids, positively oriented
@@ -106,6 +107,14 @@ void main()
   int interval = tetInterval; // the integral seeks on from there
   tetIntegrateSegment(s0, s1, (t1 - t0) * (length(tetLengthMatrix * rayD) * tetLengthScale), acc,
     interval);
+#ifdef TET_SHADE
+  float spread;
+  vec3 g = tetGradient(v0, v1, v2, v3, spread);
+  vec3 A;
+  vec3 B;
+  tetShadeFactors(g, spread, -normalize(tetLengthMatrix * rayD), A, B);
+  acc = tetShadeSegment(acc, A, B);
+#endif
   if (acc.a <= 0.0 && dot(acc.rgb, vec3(1.0)) <= 0.0)
   {
     discard;

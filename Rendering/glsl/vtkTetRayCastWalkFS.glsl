@@ -12,6 +12,7 @@
 //TET::Common
 //TET::SideTests
 //TET::PreIntegration
+//TET::Shading
 uniform isamplerBuffer tetNeighbors; // neighbour opposite each vertex, ascending ids;
                                      // -1 boundary, -2 boundary on the convex hull
 #ifndef TET_TOPOLOGY_WORDS
@@ -205,6 +206,9 @@ void main()
   tetSetRay(origin, direction);
   float tEnd = tetOpaqueT(gl_FragCoord.xy, rayW);
   float lengthScale = length(tetLengthMatrix * rayD) * tetLengthScale;
+#ifdef TET_SHADE
+  vec3 toEye = -normalize(tetLengthMatrix * rayD);
+#endif
 
   // The face (a, b, c) the ray enters the current tet through, ordered so
   // that the ray's sides against a->b, b->c, c->a are all positive; wa, wb,
@@ -320,8 +324,17 @@ void main()
       float inv = span > 0.0 ? 1.0 / span : 0.0;
       float s0c = mix(sIn, sOut, (t0 - tIn) * inv);
       float s1c = span > 0.0 ? mix(sIn, sOut, (t1 - tIn) * inv) : sOut;
-#ifdef TET_MAXIMUM_INTENSITY
+#if defined(TET_MAXIMUM_INTENSITY)
       smax = max(smax, max(s0c, s1c));
+#elif defined(TET_SHADE)
+      vec4 lit = vec4(0.0);
+      tetIntegrateSegment(s0c, s1c, (t1 - t0) * lengthScale, lit, interval);
+      float spread;
+      vec3 g = tetGradient(a, b, c, e.d, spread);
+      vec3 A;
+      vec3 B;
+      tetShadeFactors(g, spread, toEye, A, B);
+      acc += (1.0 - acc.a) * tetShadeSegment(lit, A, B);
 #else
       tetIntegrateSegment(s0c, s1c, (t1 - t0) * lengthScale, acc, interval);
 #endif
