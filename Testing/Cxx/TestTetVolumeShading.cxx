@@ -8,10 +8,15 @@
 // and every light switched off (ambient only).  Bounds: the ray caster's
 // (PSNR >= 50 dB, no channel off by more than 2/255), for both mappers.
 // Where shading does not apply the picture is the unshaded one to the bit:
-// maximum intensity, and cell scalars (no gradient inside a tet).
+// maximum intensity, and cell scalars (no gradient inside a tet).  And the
+// README's gallery picture, Blunt Fin's density layers unshaded and shaded
+// under a light kit,
+// drawn by each mapper against one reviewed baseline.
 #include "TetVolumeTestUtilities.h"
 
 #include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
 #include "vtkDataSet.h"
 #include "vtkGPUCellProjectionMapper.h"
 #include "vtkGPUTetraRayCastMapper.h"
@@ -21,6 +26,7 @@
 #include "vtkLightKit.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkPointDataToCellData.h"
 #include "vtkRenderWindow.h"
@@ -142,6 +148,37 @@ vtkSmartPointer<vtkVolumeProperty> ShadedProperty(
   p->SetDiffuse(diffuse);
   p->SetSpecular(specular);
   p->SetSpecularPower(power);
+  return p;
+}
+
+// Blunt Fin's density as three thin, nearly opaque layers (0.55, 1.6, 3.0)
+// on a cool-to-warm map: surfaces whose shape shading brings out.
+vtkSmartPointer<vtkVolumeProperty> LayeredProperty(vtkDataSet* data, bool shade)
+{
+  double r[2];
+  data->GetPointData()->GetScalars()->GetRange(r);
+  vtkNew<vtkColorTransferFunction> color;
+  color->AddRGBPoint(r[0], 0.23, 0.30, 0.75);
+  color->AddRGBPoint(0.89, 0.86, 0.86, 0.86);
+  color->AddRGBPoint(r[1], 0.70, 0.02, 0.15);
+  vtkNew<vtkPiecewiseFunction> opacity;
+  opacity->AddPoint(r[0], 0.0);
+  for (double peak : { 0.55, 1.6, 3.0 })
+  {
+    opacity->AddPoint(peak - 0.1, 0.0);
+    opacity->AddPoint(peak, 1.0);
+    opacity->AddPoint(peak + 0.1, 0.0);
+  }
+  opacity->AddPoint(r[1], 0.0);
+  auto p = vtkSmartPointer<vtkVolumeProperty>::New();
+  p->SetColor(color);
+  p->SetScalarOpacity(opacity);
+  p->SetScalarOpacityUnitDistance(data->GetLength() / 150.0);
+  p->SetShade(shade);
+  p->SetAmbient(0.3);
+  p->SetDiffuse(1.0);
+  p->SetSpecular(0.6);
+  p->SetSpecularPower(30.0);
   return p;
 }
 } // anonymous namespace
@@ -270,6 +307,41 @@ int TestTetVolumeShading(int argc, char* argv[])
                   << e.MaxError << "/255 to unshaded" << (ok ? "" : "  FAILED") << "\n";
         failures += ok ? 0 : 1;
       }
+    }
+  }
+
+  // The gallery: Blunt Fin unshaded (left) and shaded (right).
+  for (int m = 0; m < 2; ++m)
+  {
+    vtkNew<vtkRenderWindow> window;
+    window->SetMultiSamples(0);
+    window->SetOffScreenRendering(1);
+    window->SetSize(640, 320);
+    vtkSmartPointer<vtkVolumeProperty> properties[2] = { LayeredProperty(fin, false),
+      LayeredProperty(fin, true) };
+    for (int v = 0; v < 2; ++v)
+    {
+      vtkNew<vtkRenderer> ren;
+      ren->SetViewport(0.5 * v, 0.0, 0.5 * (v + 1), 1.0);
+      ren->SetBackground(0.08, 0.08, 0.1);
+      vtkNew<vtkLightKit> kit;
+      kit->AddLightsToRenderer(ren);
+      window->AddRenderer(ren);
+      vtkSmartPointer<vtkUnstructuredGridVolumeMapper> mapper = makers[m]();
+      mapper->SetInputDataObject(fin);
+      vtkNew<vtkVolume> volume;
+      volume->SetMapper(mapper);
+      volume->SetProperty(properties[v]);
+      ren->AddVolume(volume);
+      tetvolume_test::SetCamera(ren->GetActiveCamera(), fin, tetvolume_test::OBLIQUE);
+      ren->GetActiveCamera()->Zoom(1.3);
+      ren->ResetCameraClippingRange();
+    }
+    window->Render();
+    std::cout << mapperNames[m] << ", gallery: ";
+    if (!tetvolume_test::MatchesBaseline(window, argc, argv, 45.0, 4.0))
+    {
+      ++failures;
     }
   }
   return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
