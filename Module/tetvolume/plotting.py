@@ -20,10 +20,7 @@ GPU.  pyvista's mapper never renders.
 What cannot apply (see :data:`PARAMETERS`, one entry for each of pyvista's
 parameters): ``blending`` other than 'composite' or 'maximum' and any
 ``mapper=`` are refused; ``multi_colors=True`` is refused (a MultiBlock
-becomes one mesh, merged, so that it composites exactly); ``shade=True``
-warns (the TetVolume mappers do not shade yet: ``ambient``, ``diffuse``,
-``specular``, ``specular_power`` stay in the volume property without effect,
-as with VTK's unstructured grid mapper that pyvista uses); ``culling`` warns
+becomes one mesh, merged, so that it composites exactly); ``culling`` warns
 (a volume has no faces to cull; pyvista ignores it too); ``resolution`` for a
 dataset warns (it only scales numpy arrays).  Direct RGBA scalars are refused.
 
@@ -37,6 +34,11 @@ Beyond pyvista (keyword only):
   RectilinearGrid.
 - Any VTK dataset (not only pyvista's) and a MultiBlock (merged).
 - Vector scalars, which pyvista refuses: their magnitude, or ``component=i``.
+
+``shade=True`` lights the volume with the plotter's lights (``ambient``,
+``diffuse``, ``specular``, ``specular_power``), exactly: each tet's constant
+scalar gradient is its normal (point scalars; cell scalars stay unlit, and
+VTK's unstructured grid mapper that pyvista uses does not shade at all).
 
 Anti-aliasing is pyvista's: both mappers draw into a multisampled window
 the picture they draw into a plain one.
@@ -68,7 +70,7 @@ PARAMETERS = {
     "flip_scalars": ("pyvista", "lookup table"),
     "reset_camera": ("pyvista", "add_actor"),
     "name": ("pyvista", "replaces the actor of that name"),
-    "ambient": ("pyvista", "volume property; no effect without shading"),
+    "ambient": ("pyvista", "volume property: shading's ambient coefficient"),
     "categories": ("pyvista", "lookup table"),
     "culling": ("warned", "a volume has no faces to cull (pyvista ignores it too)"),
     "multi_colors": ("refused", "True needs one volume per block; a MultiBlock is merged into "
@@ -84,10 +86,11 @@ PARAMETERS = {
     "preference": ("pyvista", "point or cell array of that name"),
     "opacity_unit_distance": ("pyvista", "volume property (pyvista's default: VTK's 1.0 for "
                                          "meshes, one cell for images)"),
-    "shade": ("warned", "the TetVolume mappers do not shade yet"),
-    "diffuse": ("pyvista", "volume property; no effect without shading"),
-    "specular": ("pyvista", "volume property; no effect without shading"),
-    "specular_power": ("pyvista", "volume property; no effect without shading"),
+    "shade": ("pyvista", "volume property: Blinn-Phong with each tet's gradient as the normal, "
+                         "under the plotter's lights (point scalars)"),
+    "diffuse": ("pyvista", "volume property: shading's diffuse"),
+    "specular": ("pyvista", "volume property: shading's specular"),
+    "specular_power": ("pyvista", "volume property: shading's specular power"),
     "render": ("pyvista", "renders with our mapper once it is in place"),
     "user_matrix": ("pyvista", "the volume's matrix, which both mappers apply"),
     "log_scale": ("pyvista", "lookup table"),
@@ -154,10 +157,6 @@ def _warn_no_effect(named, extra):
     if culling:
         warnings.warn(f"tetvolume.add_volume: culling={culling!r} has no effect: "
                       f"{PARAMETERS['culling'][1]}", UserWarning, stacklevel=3)
-    if named["shade"]:
-        warnings.warn("tetvolume.add_volume: shade=True has no effect: the TetVolume mappers do "
-                      "not shade yet (ambient, diffuse, specular and specular_power are kept in "
-                      "the volume property for when they do)", UserWarning, stacklevel=3)
     if named["resolution"] is not None and not isinstance(named["volume"], np.ndarray):
         warnings.warn("tetvolume.add_volume: resolution= only sets the spacing of a numpy volume; "
                       "a dataset keeps its points", UserWarning, stacklevel=3)

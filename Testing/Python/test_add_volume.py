@@ -24,8 +24,8 @@ def _plotter(**kwargs):
 def exact_picture(pl, actor):
     """The volume as vtkTetVolumeReference draws it for this camera, over the background.
 
-    Same input, scalars, volume property, matrix, blend mode and opacity
-    convention as the actor's mapper: the picture pyvista's parameters ask
+    Same input, scalars, volume property, matrix, blend mode, opacity
+    convention and lights (shading) as the actor's mapper: the picture pyvista's parameters ask
     for, integrated exactly.  An (h, w, 3) uint8 array, top row first.
     """
     from vtkmodules.util.numpy_support import vtk_to_numpy
@@ -46,6 +46,8 @@ def exact_picture(pl, actor):
     ref.SetSize(*SIZE)
     ref.SetOpacityConvention(mapper.GetOpacityConvention())
     ref.SetBlendMode(mapper.GetBlendMode())
+    ref.SetLights(pl.renderer.GetLights())
+    ref.SetTwoSidedLighting(pl.renderer.GetTwoSidedLighting())
     assert ref.Render()
     rgb = vtkImageData()
     tetvolume.vtkTetVolumeReference.CompositeOverBackground(
@@ -400,20 +402,24 @@ def test_opacity_array_baseline(spx, check_baseline, method):
 
 
 @needs_display
-def test_shade_warns_and_changes_nothing(spx):
+@pytest.mark.parametrize("method", ["raycast", "projection"])
+def test_shade_is_exact(spx, method):
+    """shade=True under pyvista's light kit: lit, and within 2/255 of the exact reference."""
     import tetvolume
 
     images = []
     for shade in (False, True):
         pl = _plotter()
-        if shade:
-            with pytest.warns(UserWarning, match="do not shade"):
-                tetvolume.add_volume(pl, spx, shade=True, specular=0.9, show_scalar_bar=False)
-        else:
-            tetvolume.add_volume(pl, spx, show_scalar_bar=False)
-        images.append(_shoot(pl, SPX_VIEW))
+        actor = tetvolume.add_volume(pl, spx, method=method, shade=shade, ambient=0.2,
+                                     diffuse=0.9, specular=0.6, specular_power=20.0,
+                                     opacity="sigmoid_10", show_scalar_bar=False)
+        img = _shoot(pl, SPX_VIEW)
+        _rendered_ok(actor, 12936)
+        assert_exact(img, pl, actor, max_error=2)
+        images.append(img.astype(int))
         pl.close()
-    assert np.array_equal(*images)
+    # Shading changes the picture: light and shadow across the layers.
+    assert np.abs(images[0] - images[1]).max() > 40
 
 
 @needs_display

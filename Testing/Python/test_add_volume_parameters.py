@@ -107,7 +107,7 @@ CASES = [
     ("preference", "cell", lambda m: (_both_associations(m), {"scalars": "f",
                                                               "preference": "cell"}), "same"),
     ("opacity_unit_distance", "0.3", {"opacity_unit_distance": 0.3}, "same"),
-    ("shade", "True", {"shade": True}, ("warned", "shade")),
+    ("shade", "True", {"shade": True}, "same"),
     ("diffuse", "0.4", {"diffuse": 0.4}, "same"),
     ("specular", "0.6", {"specular": 0.6}, "same"),
     ("specular_power", "30", {"specular_power": 30.0}, "same"),
