@@ -116,6 +116,19 @@ def _build_parser():
     p.add_argument("--parallel", action="store_true", help="parallel projection")
     p.add_argument("--background", nargs=3, type=_unit_float, default=(0.0, 0.0, 0.0),
                    metavar=("R", "G", "B"), help="background colour, 0 to 1 (default black)")
+    p.add_argument("--shade", action="store_true",
+                   help="light the volume (Blinn-Phong, each tet's scalar gradient as the normal; "
+                        "point scalars), exactly")
+    p.add_argument("--lights", choices=("headlight", "kit"), default="headlight",
+                   help="with --shade: a headlight (default) or VTK's light kit")
+    p.add_argument("--ambient", type=_unit_float, default=0.1, metavar="A",
+                   help="with --shade: ambient coefficient, 0 to 1 (default 0.1)")
+    p.add_argument("--diffuse", type=_unit_float, default=0.7, metavar="D",
+                   help="with --shade: diffuse coefficient, 0 to 1 (default 0.7)")
+    p.add_argument("--specular", type=_unit_float, default=0.2, metavar="S",
+                   help="with --shade: specular coefficient, 0 to 1 (default 0.2)")
+    p.add_argument("--specular-power", type=_finite_float, default=10.0, metavar="P",
+                   help="with --shade: specular power, 1 to 128 (default 10)")
     p.add_argument("--function", type=int, default=153, metavar="N",
                    help="the PLOT3D function to compute (default 153, velocity magnitude; "
                         "100 density, 110 pressure, 120 temperature, ...)")
@@ -233,6 +246,8 @@ def _cmd_render(args):
         raise InputError(f"--zoom {args.zoom}: must be positive")
     if args.unit_distance is not None and args.unit_distance <= 0:
         raise InputError(f"--unit-distance {args.unit_distance}: must be positive")
+    if not 1.0 <= args.specular_power <= 128.0:
+        raise InputError(f"--specular-power {args.specular_power:g}: must be from 1 to 128")
     require_opengl()
 
     progress = ProgressPrinter(enabled=not args.quiet)
@@ -251,7 +266,9 @@ def _cmd_render(args):
                                          clim=clim)
     except (ValueError, TypeError, KeyError) as e:
         raise InputError(f"--opacity {args.opacity}: {' '.join(str(e).split())}") from None
-    prop = transfer.make_volume_property(lut, unit)
+    prop = transfer.make_volume_property(lut, unit, ambient=args.ambient, diffuse=args.diffuse,
+                                         specular=args.specular,
+                                         specular_power=args.specular_power, shade=args.shade)
 
     print(f"input: {_describe(data, args.input, args.input2)}")
     lo, hi = _finite_range(values)
@@ -259,7 +276,7 @@ def _cmd_render(args):
           f"{clim[0]:.6g} to {clim[1]:.6g}, opacity {args.opacity}, unit distance {unit:.4g}")
     scene = render.OffscreenScene(data, args.method, prop, assoc, name, size=args.size,
                                   background=args.background, blending=args.blending,
-                                  progress=progress)
+                                  lights=args.lights, progress=progress)
     try:
         scene.set_view(args.azimuth, args.elevation, args.zoom, args.parallel)
         progress.say(f"rendering the first frame with {scene.mapper.GetClassName()} "

@@ -137,10 +137,12 @@ class OffscreenScene:
     size : (int, int)
     background : (float, float, float)
     blending : 'composite' or 'maximum'
+    lights : 'headlight' (the renderer's own) or 'kit' (vtkLightKit), for shading
     """
 
     def __init__(self, data, method, prop, association, scalars, size=(512, 512),
-                 background=(0.0, 0.0, 0.0), blending="composite", progress=None):
+                 background=(0.0, 0.0, 0.0), blending="composite", lights="headlight",
+                 progress=None):
         self.method = method
         cls = mapper_class(method)
         self.mapper = cls()
@@ -163,6 +165,11 @@ class OffscreenScene:
         self.window.SetSize(int(size[0]), int(size[1]))
         self.renderer = vtkRenderer()
         self.renderer.SetBackground(*background)
+        if lights == "kit":
+            from vtkmodules.vtkRenderingCore import vtkLightKit
+            vtkLightKit().AddLightsToRenderer(self.renderer)
+        elif lights != "headlight":
+            raise InputError(f"lights '{lights}': 'headlight' or 'kit'")
         self.window.AddRenderer(self.renderer)
         self.volume = vtkVolume()
         self.volume.SetMapper(self.mapper)

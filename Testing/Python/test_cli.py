@@ -248,7 +248,31 @@ def test_render_reports_the_mappers_input_error(run_cli, tmp_path):
     assert not (tmp_path / "x.png").exists()
 
 
+@needs_display
+@pytest.mark.parametrize("method", ["raycast", "projection"])
+def test_render_shade(run_cli, post_path, tmp_path, method):
+    """--shade lights the picture, the same with both mappers; --lights kit differs again."""
+    from tetvolume.images import compare
+
+    args = ("render", post_path, *SMALL, "--elevation", "-60", "--opacity", "sigmoid_8",
+            "--quiet", "--method", method)
+    ok(run_cli(*args, "-o", tmp_path / "plain.png"))
+    ok(run_cli(*args, "-o", tmp_path / "head.png", "--shade", "--specular", "0.6"))
+    ok(run_cli(*args, "-o", tmp_path / "kit.png", "--shade", "--specular", "0.6", "--lights",
+               "kit"))
+    assert compare(tmp_path / "plain.png", tmp_path / "head.png").max_error_8bit >= 30
+    assert compare(tmp_path / "head.png", tmp_path / "kit.png").max_error_8bit >= 30
+    if method == "projection":
+        ok(run_cli(*args[:-1], "raycast", "-o", tmp_path / "rc.png", "--shade", "--specular",
+                   "0.6"))
+        assert compare(tmp_path / "head.png", tmp_path / "rc.png").max_error <= 2
+
+
 def test_render_bad_options(run_cli, spx_path, tmp_path):
+    one_line_error(run_cli("render", spx_path, "-o", tmp_path / "x.png", "--shade",
+                           "--specular-power", "0"), "--specular-power 0", "1 to 128")
+    one_line_error(run_cli("render", spx_path, "-o", tmp_path / "x.png", "--shade",
+                           "--ambient", "2"), "--ambient", rc=2)
     one_line_error(run_cli("render", spx_path, "-o", tmp_path / "x.jpg"), "\\.png or \\.exr")
     one_line_error(run_cli("render", spx_path, "-o", tmp_path / "no" / "x.png"), "does not exist")
     one_line_error(run_cli("render", spx_path, "-o", tmp_path / "x.png", "--cmap", "nope"),
