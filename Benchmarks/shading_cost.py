@@ -25,14 +25,16 @@ def main():
     p.add_argument("--cameras", default="oblique,parallel,closeup")
     p.add_argument("--size", type=int, default=512)
     p.add_argument("--frames", type=int, default=6)
+    p.add_argument("--mappers", default="raycast,projection", help="ours, against vtk-pt")
     p.add_argument("--off-only", action="store_true", help="no shaded rows (older builds)")
     args = p.parse_args()
     from vtkmodules.vtkRenderingCore import vtkVolume, vtkVolumeProperty
 
     win, ren = open_window(args.size)
-    rows = [("vtk-pt", False), ("raycast", False), ("projection", False)]
+    ours = args.mappers.split(",")
+    rows = [("vtk-pt", False)] + [(m, False) for m in ours]
     if not args.off_only:
-        rows += [("raycast", True), ("projection", True)]
+        rows += [(m, True) for m in ours]
     for name in args.datasets.split(","):
         data = load_dataset(args.data, name)
         plain = make_property(data, name)
