@@ -4,6 +4,7 @@ set(tetvolume_shaders
   glsl/vtkTetSideTests.glsl
   glsl/vtkTetPreIntegration.glsl
   glsl/vtkTetClip.glsl
+  glsl/vtkTetShading.glsl
   glsl/vtkTetRayCastEntryVS.glsl
   glsl/vtkTetRayCastEntryFS.glsl
   glsl/vtkTetRayCastWalkFS.glsl
@@ -68,6 +69,7 @@ set(private_classes
   vtkTetReducedImage
   vtkTetScalarMerge
   vtkTetSegmentIntegral
+  vtkTetLighting
   )
 set(private_headers
   vtkTetGLM.h

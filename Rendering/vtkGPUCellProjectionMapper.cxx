@@ -19,6 +19,7 @@
 #include "vtkTetCompositePass.h"
 #include "vtkTetFrame.h"
 #include "vtkTetGLUtilities.h"
+#include "vtkTetLighting.h"
 #include "vtkTetMesh.h"
 #include "vtkTetMeshBuffers.h"
 #include "vtkTetOpaqueDepth.h"
@@ -555,6 +556,7 @@ void vtkGPUCellProjectionMapper::RenderVolume(
   frames.SetRayUniforms(draw);
   frames.SetLengthUniforms(draw);
   this->SetClippingUniforms(draw);
+  this->GetLighting().SetUniforms(draw, frames);
   draw->SetUniform4f("tetEye", glm::value_ptr(eye));
   draw->SetUniformf("tetGrowPixels", gl.GrowPixels);
   gl.EmptyVAO->Bind();

@@ -9,6 +9,7 @@
 #include "vtkTetClip.h"
 #include "vtkTetCommon.h"
 #include "vtkTetPreIntegration.h"
+#include "vtkTetShading.h"
 #include "vtkTetSharedConstantsGLSL.h"
 #include "vtkTetSideTests.h"
 
@@ -86,6 +87,7 @@ std::string vtkTetGLUtilities::ComposeShader(const char* source, const std::stri
   vtkShaderProgram::Substitute(s, "//TET::SideTests", vtkTetSideTests);
   vtkShaderProgram::Substitute(s, "//TET::PreIntegration", vtkTetPreIntegration);
   vtkShaderProgram::Substitute(s, "//TET::Clip", vtkTetClip);
+  vtkShaderProgram::Substitute(s, "//TET::Shading", vtkTetShading);
   return s;
 }
 

@@ -17,6 +17,7 @@
 #include "vtkShaderProgram.h"
 #include "vtkTetGLM.h"
 #include "vtkTetGLUtilities.h"
+#include "vtkTetLighting.h"
 #include "vtkTetMesh.h"
 #include "vtkTetMeshBuffers.h"
 #include "vtkTetOpaqueDepth.h"
@@ -41,6 +42,7 @@ vtkTetVolumeMapper::vtkTetVolumeMapper()
   this->Table = vtkSmartPointer<vtkTetPreIntegrationTable>::New();
   this->Buffers = vtkSmartPointer<vtkTetMeshBuffers>::New();
   this->ReducedImage = vtkSmartPointer<vtkTetReducedImage>::New();
+  this->Lighting.reset(new vtkTetLighting);
   // Mesh preparation is the long part of a first frame: it is the mapper's
   // progress (ProgressEvent, GetProgress()).
   vtkNew<vtkCallbackCommand> forward;
@@ -82,7 +84,8 @@ std::string vtkTetVolumeMapper::GetShaderVariant() const
   const bool mip = this->BlendMode == vtkUnstructuredGridVolumeMapper::MAXIMUM_INTENSITY_BLEND;
   const int planes = this->GetNumberOfClipPlanesUsed();
   return this->Buffers->GetShaderDefines() + (mip ? "#define TET_MAXIMUM_INTENSITY\n" : "") +
-    (planes > 0 ? "#define TET_CLIP_PLANES " + std::to_string(planes) + "\n" : "");
+    (planes > 0 ? "#define TET_CLIP_PLANES " + std::to_string(planes) + "\n" : "") +
+    this->Lighting->GetDefines();
 }
 
 //------------------------------------------------------------------------------
@@ -379,6 +382,16 @@ void vtkTetVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
     this->ReportRenderProblem("More than 6 clipping planes: only the first 6 are used.");
   }
   this->ComputeClipPlanes(vol);
+  this->Lighting->Update(ren, vol->GetProperty(),
+    this->BlendMode == vtkUnstructuredGridVolumeMapper::COMPOSITE_BLEND, this->CellScalars,
+    std::max(std::abs(this->ScalarRange[0]), std::abs(this->ScalarRange[1])));
+  if (this->Lighting->GetNumberOfIgnoredLights() > 0)
+  {
+    this->ReportRenderProblem("shading uses the first " +
+        std::to_string(vtkTetLighting::MaxLights) + " switched-on lights; " +
+        std::to_string(this->Lighting->GetNumberOfIgnoredLights()) + " more are left out",
+      true);
+  }
   this->RenderVolume(ren, vol, context);
   const double end = vtkTimerLog::GetUniversalTime();
   this->LastDrawSeconds = end - drawStart;

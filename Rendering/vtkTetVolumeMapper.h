@@ -36,6 +36,7 @@
 #include "vtkSmartPointer.h"             // For ivars
 #include "vtkUnstructuredGridVolumeMapper.h"
 
+#include <memory> // For std::unique_ptr
 #include <string> // For std::string
 #include <vector> // For std::vector
 
@@ -43,6 +44,7 @@ class vtkDataArray;
 class vtkDataSet;
 class vtkOpenGLRenderWindow;
 class vtkShaderProgram;
+class vtkTetLighting;
 class vtkTetMesh;
 class vtkTetMeshBuffers;
 class vtkTetOpaqueDepth;
@@ -233,6 +235,8 @@ protected:
   void SetClippingUniforms(vtkShaderProgram* program) const;
   /** ClipPlanes from the clipping planes (world) and `vol`'s matrix. */
   void ComputeClipPlanes(vtkVolume* vol);
+  /** This frame's lighting (vtkTetLighting), up to date in RenderVolume(). */
+  const vtkTetLighting& GetLighting() const { return *this->Lighting; }
 
   /** Say an input problem once (until the input changes), not every frame. */
   void ReportInputError(const std::string& message);
@@ -289,6 +293,7 @@ protected:
   vtkSmartPointer<vtkTetTransferFunction> TransferFunction;
   vtkSmartPointer<vtkTetPreIntegrationTable> Table;
   vtkSmartPointer<vtkTetMeshBuffers> Buffers;
+  std::unique_ptr<vtkTetLighting> Lighting;
 
   int VectorMode = MAGNITUDE;
   int VectorComponent = 0;

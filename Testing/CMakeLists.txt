@@ -29,6 +29,7 @@ set(tetvolume_cxx_tests
   TestGPUCellProjectionInteractive
   TestTetVolumeTimeSeries
   TestGPUClippingPlanes
+  TestTetVolumeShading
   )
 set(tetvolume_test_sources)
 foreach (test IN LISTS tetvolume_cxx_tests)
