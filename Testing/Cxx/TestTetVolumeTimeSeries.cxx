@@ -100,6 +100,11 @@ int RunSeries(const char* what, vtkDataSet* original,
     const double error = tetvolume_test::CompareImages(step, expected).MaxError;
     const double change = tetvolume_test::CompareImages(step, previous).MaxError;
     const vtkIdType scalarBytes = 4 * data->GetNumberOfPoints();
+    // The cell projection leaves out tets the transfer function makes
+    // transparent, so new scalars can change its drawn order too (4 bytes a
+    // drawn tet, uploaded only when the set changed).
+    auto* projection = vtkGPUCellProjectionMapper::SafeDownCast(mapper);
+    const vtkIdType orderBytes = projection ? 4 * projection->GetLastTetsDrawn() : 0;
     std::cout << what << ", step " << k << (k % 2 ? " (same array)" : " (new array)") << ": "
               << error << "/255 from a fresh mapper's picture, " << change
               << "/255 from the last step's, " << uploaded << " bytes uploaded, "
@@ -109,10 +114,11 @@ int RunSeries(const char* what, vtkDataSet* original,
       std::cerr << "FAILED: " << what << ", step " << k << ": not the step's exact picture\n";
       ++failures;
     }
-    if (uploaded != scalarBytes)
+    if (uploaded != scalarBytes && uploaded != scalarBytes + orderBytes)
     {
       std::cerr << "FAILED: " << what << ", step " << k << ": uploaded " << uploaded
-                << " bytes, expected " << scalarBytes << " (the scalars alone)\n";
+                << " bytes, expected " << scalarBytes << " (the scalars alone) or "
+                << scalarBytes + orderBytes << " (and the drawn order)\n";
       ++failures;
     }
     previous = step;
