@@ -27,4 +27,8 @@ foreach (mapper raycast cellproj)
 endforeach ()
 tetvolume_paraview_test("ClientServer" 900 clientserver --mesh lox --mapper raycast
   --cameras oblique)
+# Bad input (bad_input.py): one clear message per rank, no crash, no hang.
 tetvolume_paraview_test("BadInput.MPI2" 1500 badinput --ranks 2 --mesh post --timeout 300)
+# A handful of tets and a rank-local problem on 4 ranks.
+tetvolume_paraview_test("BadInput.MPI4" 900 badinput --ranks 4 --mesh post --timeout 300
+  --cases tiny1,tiny5,surfaceonerank,noarray)

@@ -168,7 +168,9 @@ class Case:
         failures = []
         cases = json.loads(subprocess.check_output(
             [sys.executable, os.path.join(HERE, "bad_input.py"), "--list"], text=True))
-        for name, expected in cases.items():
+        for name, want in cases.items():
+            if self.a.cases and name not in self.a.cases.split(","):
+                continue
             out = os.path.join(self.out, name)
             cmd = [self.pvrun] + XVFB + ["timeout", str(self.a.timeout)] + launcher + \
                 ["pvbatch", os.path.join(HERE, "bad_input.py"), "--plugin", self.plugin,
@@ -177,25 +179,37 @@ class Case:
             if p.returncode != 0:
                 failures.append("%s: exit %d (crash or hang)" % (name, p.returncode))
                 continue
-            text = p.stdout
-            if expected:
-                hits = text.count(expected)
-                if hits == 0:
-                    failures.append("%s: no message %r" % (name, expected))
-                # Once per mapper, rank and new input: the script's data
-                # reach the mappers twice (Show, then ColorBy re-executes
-                # the representation), each mapper renders 3 frames + 1.
-                elif hits > 2 * 2 * self.a.ranks:
-                    failures.append("%s: %r said %d times (more than once per mapper, "
-                                    "rank and input)" % (name, expected, hits))
-                else:
-                    log("%s: %r said %d times (%d ranks, 2 mappers, 2 inputs)"
-                        % (name, expected, hits, self.a.ranks))
-            elif " ERR| " in text:
-                failures.append("%s: an error where none was expected" % name)
-            if "bad_input: done" not in text:
-                failures.append("%s: the script did not finish" % name)
+            failures += badinput_check(name, want, p.stdout, self.a.ranks)
         return failures
+
+
+def badinput_check(name, want, text, ranks):
+    """bad_input.py's verdicts (see its CASES): the message, once per rank
+    and problem, on every rank or on one at least; no error where none is
+    expected; the volume drawn where it must be."""
+    failures = []
+    expected = want["message"]
+    lines = [line for line in text.splitlines() if expected and expected in line]
+    if expected and not lines:
+        failures.append("%s: no message %r" % (name, expected))
+    elif expected:
+        said = [r for r in range(ranks) if any("on rank %d of %d" % (r, ranks) in line
+                                               for line in lines)] if ranks > 1 else [0]
+        # Once per rank and input: Show, then ColorBy, give new data.
+        if len(lines) > 2 * ranks:
+            failures.append("%s: %r said %d times on %d ranks" % (name, expected, len(lines), ranks))
+        elif want["ranks"] == "all" and len(said) != ranks:
+            failures.append("%s: %r said by ranks %s of %d, not all" % (name, expected, said, ranks))
+        else:
+            log("%s: %r said %d times, by ranks %s" % (name, expected, len(lines), said))
+    elif " ERR| " in text:
+        failures.append("%s: an error where none was expected" % name)
+    lit = [int(line.split()[2]) for line in text.splitlines() if line.startswith("bad_input: lit ")]
+    if want["lit"] and (len(lit) != 2 or min(lit) == 0):
+        failures.append("%s: the volume was not drawn (lit pixels %s)" % (name, lit))
+    if "bad_input: done" not in text:
+        failures.append("%s: the script did not finish" % name)
+    return failures
 
 
 def check_output(p):
@@ -222,6 +236,7 @@ def main():
     ap.add_argument("--reference-tolerance", type=int, default=2,
                     help="against the exact reference")
     ap.add_argument("--timeout", type=int, default=400)
+    ap.add_argument("--cases", default="", help="badinput: these cases only (comma-separated)")
     args = ap.parse_args()
     t0 = time.time()
     case = Case(args)

@@ -1,7 +1,9 @@
 #include "vtkTetVolumeRepresentation.h"
 
+#include "vtkAbstractVolumeMapper.h"
 #include "vtkAlgorithm.h"
 #include "vtkAlgorithmOutput.h"
+#include "vtkCellTypes.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataSet.h"
 #include "vtkGPUCellProjectionMapper.h"
@@ -17,6 +19,7 @@
 #include "vtkVolumeRepresentationPreprocessor.h"
 
 #include <cstring>
+#include <sstream>
 
 vtkStandardNewMacro(vtkTetVolumeRepresentation);
 
@@ -128,6 +131,13 @@ int vtkTetVolumeRepresentation::ProcessViewRequest(
       this->Actor->SetMapper(nullptr);
       return 1;
     }
+    // ParaView's volume skips a piece without the chosen array silently
+    // (vtkPVLODVolume::CanRender), so the mappers would never say it.
+    if (!this->CheckPiece(piece))
+    {
+      this->Actor->SetMapper(nullptr);
+      return 1;
+    }
     // ParaView's colour map chooses magnitude or a component of vectors.
     vtkVolumeProperty* property = this->Property.GetPointer();
     vtkColorTransferFunction* ctf = property ? property->GetRGBTransferFunction(0) : nullptr;
@@ -144,6 +154,82 @@ int vtkTetVolumeRepresentation::ProcessViewRequest(
     }
   }
   return 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkTetVolumeRepresentation::CheckPiece(vtkDataSet* piece)
+{
+  // Counting the cell types is a pass over the cells: once per new piece.
+  if (piece != this->CheckedPiece || piece->GetMTime() != this->CheckedPieceTime)
+  {
+    this->CheckedPiece = piece;
+    this->CheckedPieceTime = piece->GetMTime();
+    this->PieceFlatCells = 0;
+    for (vtkIdType c = 0; c < piece->GetNumberOfCells(); ++c)
+    {
+      this->PieceFlatCells += vtkCellTypes::GetDimension(piece->GetCellType(c)) < 3 ? 1 : 0;
+    }
+  }
+  const vtkIdType cells = piece->GetNumberOfCells();
+  vtkAbstractVolumeMapper* mapper = this->GetActiveVolumeMapper();
+  const char* name = mapper->GetArrayName();
+  int cellFlag = 0;
+  const bool scalars = vtkAbstractMapper::GetScalars(piece, mapper->GetScalarMode(),
+                         mapper->GetArrayAccessMode(), mapper->GetArrayId(), name, cellFlag) != nullptr;
+
+  std::ostringstream problem;
+  bool drawable = false;
+  if (this->PieceFlatCells == cells)
+  {
+    problem << "it has no 3D cells (only points, lines or surfaces); nothing is drawn.";
+  }
+  else if (!scalars && (!name || !name[0]))
+  {
+    problem << "no array is chosen to render (Coloring); nothing is drawn.";
+  }
+  else if (!scalars)
+  {
+    const bool cellData = mapper->GetScalarMode() == VTK_SCALAR_MODE_USE_CELL_FIELD_DATA;
+    problem << "it has no " << (cellData ? "cell" : "point") << " array '" << name
+            << "'; nothing is drawn.";
+  }
+  else
+  {
+    drawable = true;
+    if (this->PieceFlatCells > 0)
+    {
+      problem << this->PieceFlatCells
+              << " of its cells are not 3D (points, lines or surfaces) and are not drawn.";
+    }
+  }
+  if (problem.str().empty())
+  {
+    this->LastPieceProblem.clear();
+    return true;
+  }
+  std::ostringstream message;
+  message << "TetVolume: the data";
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (controller && controller->GetNumberOfProcesses() > 1)
+  {
+    message << " on rank " << controller->GetLocalProcessId() << " of "
+            << controller->GetNumberOfProcesses();
+  }
+  message << " (" << cells << " cells): " << problem.str();
+  // Once per problem, not once per frame.
+  if (message.str() != this->LastPieceProblem)
+  {
+    this->LastPieceProblem = message.str();
+    if (drawable)
+    {
+      vtkWarningMacro(<< this->LastPieceProblem);
+    }
+    else
+    {
+      vtkErrorMacro(<< this->LastPieceProblem);
+    }
+  }
+  return drawable;
 }
 
 //------------------------------------------------------------------------------

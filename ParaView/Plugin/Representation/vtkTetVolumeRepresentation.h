@@ -29,6 +29,7 @@
 
 #include <string> // for std::string
 
+class vtkDataSet;
 class vtkGPUCellProjectionMapper;
 class vtkGPUTetraRayCastMapper;
 
@@ -90,6 +91,18 @@ private:
   void operator=(const vtkTetVolumeRepresentation&) = delete;
 
   void ReleaseMapperResources();
+
+  /**
+   * Whether this rank's piece can be drawn: it has 3D cells and the array
+   * the mapper renders.  Says what is wrong once, with the rank (a missing
+   * array would otherwise go unsaid: ParaView skips such a volume).
+   */
+  bool CheckPiece(vtkDataSet* piece);
+
+  std::string LastPieceProblem;
+  vtkDataSet* CheckedPiece = nullptr; // compared, never dereferenced
+  vtkMTimeType CheckedPieceTime = 0;
+  vtkIdType PieceFlatCells = 0;
 
   std::string ActiveMapperName;
   vtkGPUTetraRayCastMapper* RayCast;
