@@ -25,7 +25,8 @@ SUDO=""; [ "$(id -u)" -eq 0 ] || SUDO="sudo"
 installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
 
 missing=()
-for p in paraview paraview-dev openmpi-bin xvfb xauth; do
+# x11-apps: xwd, for the GUI screenshot (Testing/ParaView/gui_screenshot.sh).
+for p in paraview paraview-dev openmpi-bin xvfb xauth x11-apps; do
   installed "$p" || missing+=("$p")
 done
 if [ ${#missing[@]} -gt 0 ]; then

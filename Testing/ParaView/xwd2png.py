@@ -1,5 +1,6 @@
 """xwd2png.py IN.xwd OUT.png: a 24/32-bit TrueColor X window dump to PNG
-(what xwd -root writes on Xvfb), without ImageMagick."""
+(what xwd -root writes on Xvfb), without ImageMagick, cropped to what is
+not the black root window."""
 import struct
 import sys
 
@@ -18,4 +19,7 @@ pix = np.frombuffer(data[start:start + bytes_per_line * height], dtype=np.uint8)
 pix = pix.reshape(height, bytes_per_line)[:, :n * width].reshape(height, width, n)
 # LSB first: B G R (x); MSB first: (x) R G B
 rgb = pix[..., [2, 1, 0]] if byte_order == 0 else pix[..., [n - 3, n - 2, n - 1]]
+rows, cols = np.nonzero(rgb.any(axis=2))
+if rows.size:
+    rgb = rgb[rows.min():rows.max() + 1, cols.min():cols.max() + 1]
 Image.fromarray(np.ascontiguousarray(rgb)).save(sys.argv[2])
