@@ -28,7 +28,10 @@ endforeach ()
 tetvolume_paraview_test("ClientServer" 900 clientserver --mesh lox --mapper raycast
   --cameras oblique)
 # Bad input (bad_input.py): one clear message per rank, no crash, no hang.
-tetvolume_paraview_test("BadInput.MPI2" 1500 badinput --ranks 2 --mesh post --timeout 300)
+# Ghost cells and a Wavelet's pieces: 2 ranks against 1 at every pixel.
+# Not here: "pieces" (the ray caster at an unmerged seam; README).
+tetvolume_paraview_test("BadInput.MPI2" 1800 badinput --ranks 2 --mesh post --timeout 300
+  --cases surface,surfaceonerank,empty,tiny1,tiny5,mixed,noarray,piecenoarray,cellscalars,piecesmerged,ghosts)
 # A handful of tets and a rank-local problem on 4 ranks.
 tetvolume_paraview_test("BadInput.MPI4" 900 badinput --ranks 4 --mesh post --timeout 300
   --cases tiny1,tiny5,surfaceonerank,noarray)

@@ -5,6 +5,7 @@ python bad_input.py --list     the cases as JSON: NAME -> {message, ranks, lit}
     message  what the log must say ("" : no error at all)
     ranks    "all": every rank says it ("on rank r of n"), "some": one at least
     lit      the picture must show the volume (rendered despite the problem)
+    match_one_rank  the pictures must be those of the same case on 1 rank
 Prints "bad_input: lit N" per mapper (pixels not background) and
 "bad_input: done" when the case rendered to the end.
 """
@@ -37,6 +38,17 @@ CASES = {
     "piecenoarray": dict(message="it has no point array 'RTData'", ranks="some", lit=False),
     # Cell scalars.
     "cellscalars": dict(message="", ranks=None, lit=True),
+    # A Wavelet's pieces (one per rank, tetrahedralized) with Merge
+    # Duplicate Points, which joins the pieces' seam (their shared points are
+    # copies): the picture is the one-rank picture (run_case compares them).
+    "piecesmerged": dict(message="", ranks=None, lit=True, match_one_rank=True),
+    # The same with ghost cells (GhostCellsGenerator: a layer of the
+    # neighbour's cells, vtkGhostType DUPLICATECELL): not drawn twice.
+    "ghosts": dict(message="", ranks=None, lit=True, match_one_rank=True),
+    # The pieces without Merge Duplicate Points: the ray caster differs from
+    # one rank at a few pixels along the seam (README, "In ParaView"); not
+    # in the ctest entries.
+    "pieces": dict(message="", ranks=None, lit=True, match_one_rank=True),
 }
 
 RANK1 = """
@@ -94,7 +106,7 @@ def main():
     if "--list" in sys.argv:
         print(json.dumps(CASES))
         return
-    from paraview.simple import (Clip, ColorBy, CreateView, LoadPlugin,
+    from paraview.simple import (Clip, ColorBy, CreateView, GhostCellsGenerator, LoadPlugin,
                                  MergeBlocks, PointDatatoCellData, ProgrammableFilter, Render,
                                  SaveScreenshot, Show, Sphere, Tetrahedralize, Threshold,
                                  Wavelet, XMLUnstructuredGridReader)
@@ -131,6 +143,10 @@ def main():
         array = ("POINTS", "NoSuchArray")
     elif args.case == "piecenoarray":
         src = ProgrammableFilter(Input=wavelet, Script=RANK1 % DROP_ARRAY)
+    elif args.case == "ghosts":
+        src = GhostCellsGenerator(Input=wavelet, BuildIfRequired=0)
+    elif args.case in ("pieces", "piecesmerged"):
+        src = wavelet
     elif args.case == "cellscalars":
         src = PointDatatoCellData(Input=wavelet)
         array = ("CELLS", "RTData")
@@ -145,6 +161,13 @@ def main():
         disp.ColorArrayName = list(array)
     else:
         ColorBy(disp, array)
+    if CASES[args.case].get("match_one_rank"):
+        # Each rank stops its part of a ray at the threshold (README).
+        disp.TetVolumeOpacityThreshold = 1.0
+        # ParaView's default comes from the cell count, ghost cells included
+        # (a 2-rank picture with ghosts would be another transfer function).
+        disp.ScalarOpacityUnitDistance = 1.0
+        disp.TetVolumeMergeDuplicatePoints = int(args.case != "pieces")
     view.ResetCamera()
     print("bad_input: %d cells" % src.GetDataInformation().GetNumberOfCells())
     for mapper in ("TetVolume ray cast", "TetVolume cell projection"):

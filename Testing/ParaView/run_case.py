@@ -180,6 +180,14 @@ class Case:
                 failures.append("%s: exit %d (crash or hang)" % (name, p.returncode))
                 continue
             failures += badinput_check(name, want, p.stdout, self.a.ranks)
+            if want.get("match_one_rank") and self.a.ranks > 1:
+                one = out + "-ranks1"
+                i = cmd.index("pvbatch")
+                run(cmd[:i - len(launcher)] + cmd[i:-1] + [one], self.a.timeout + 30,
+                    env_mpi()).check_returncode()
+                for png in ("cast.png", "projection.png"):
+                    self.check(os.path.join(out, png), os.path.join(one, png),
+                               "%s %d-vs-1-ranks %s" % (name, self.a.ranks, png), failures)
         return failures
 
 
