@@ -19,7 +19,8 @@
  * sticking out of their box and the order of the pieces along a ray wrong
  * there).  A rank whose piece is empty draws nothing, silently; a mesh with
  * no cell on any rank asks for no ordered compositing (ParaView 5.11's
- * kd-tree aborts on it).
+ * kd-tree aborts on it).  A piece without 3D cells or without the chosen
+ * array draws nothing and says so once, with its rank (CheckPiece).
  */
 #ifndef vtkTetVolumeRepresentation_h
 #define vtkTetVolumeRepresentation_h
