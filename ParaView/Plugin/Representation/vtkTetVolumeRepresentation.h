@@ -19,7 +19,8 @@
  * sticking out of their box and the order of the pieces along a ray wrong
  * there).  A rank whose piece is empty draws nothing, silently; a mesh with
  * no cell on any rank asks for no ordered compositing (ParaView 5.11's
- * kd-tree aborts on it).
+ * kd-tree aborts on it).  A piece without 3D cells or without the chosen
+ * array draws nothing and says so once, with its rank (CheckPiece).
  */
 #ifndef vtkTetVolumeRepresentation_h
 #define vtkTetVolumeRepresentation_h
@@ -29,6 +30,7 @@
 
 #include <string> // for std::string
 
+class vtkDataSet;
 class vtkGPUCellProjectionMapper;
 class vtkGPUTetraRayCastMapper;
 
@@ -90,6 +92,18 @@ private:
   void operator=(const vtkTetVolumeRepresentation&) = delete;
 
   void ReleaseMapperResources();
+
+  /**
+   * Whether this rank's piece can be drawn: it has 3D cells and the array
+   * the mapper renders.  Says what is wrong once, with the rank (a missing
+   * array would otherwise go unsaid: ParaView skips such a volume).
+   */
+  bool CheckPiece(vtkDataSet* piece);
+
+  std::string LastPieceProblem;
+  vtkDataSet* CheckedPiece = nullptr; // compared, never dereferenced
+  vtkMTimeType CheckedPieceTime = 0;
+  vtkIdType PieceFlatCells = 0;
 
   std::string ActiveMapperName;
   vtkGPUTetraRayCastMapper* RayCast;
