@@ -5,7 +5,8 @@
 // near plane cuts the mesh, LOX post rotated and scaled non-uniformly (the
 // normals follow the volume's matrix), SPX in parallel projection with a
 // coloured scene light and one-sided lighting, Blunt Fin with the eye inside
-// and every light switched off (ambient only).  Bounds: the ray caster's
+// and every light switched off (ambient only), LOX post cut open by a
+// clipping plane under a light kit.  Bounds: the ray caster's
 // (PSNR >= 50 dB, no channel off by more than 2/255), for both mappers.
 // Where shading does not apply the picture is the unshaded one to the bit:
 // maximum intensity, and cell scalars (no gradient inside a tet).  And the
@@ -27,6 +28,8 @@
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtkPointDataToCellData.h"
 #include "vtkRenderWindow.h"
@@ -62,6 +65,7 @@ struct Scene
   vtkSmartPointer<vtkMatrix4x4> Matrix;
   int BlendMode = 0;
   bool EyeInside = false;
+  vtkSmartPointer<vtkPlane> Clip; // with clipping planes too
 };
 
 // The scene with a mapper, and its exact reference with the lights the
@@ -103,6 +107,12 @@ void RenderScene(const Scene& scene, vtkUnstructuredGridVolumeMapper* mapper, in
   }
   mapper->SetInputDataObject(scene.Data);
   mapper->SetBlendMode(scene.BlendMode);
+  vtkNew<vtkPlaneCollection> planes;
+  if (scene.Clip)
+  {
+    planes->AddItem(scene.Clip);
+    mapper->SetClippingPlanes(planes);
+  }
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
   volume->SetProperty(scene.Property);
@@ -130,6 +140,7 @@ void RenderScene(const Scene& scene, vtkUnstructuredGridVolumeMapper* mapper, in
   exact->SetLights(ren->GetLights());
   exact->SetTwoSidedLighting(scene.TwoSided);
   exact->SetBlendMode(scene.BlendMode);
+  exact->SetClippingPlanes(scene.Clip ? planes.Get() : nullptr);
   exact->SetSize(size, size);
   reference = vtkSmartPointer<vtkImageData>::New();
   if (exact->Render())
@@ -233,6 +244,19 @@ int TestTetVolumeShading(int argc, char* argv[])
     s.Camera = tetvolume_test::PARALLEL;
     s.Light = COLORED_SCENE_LIGHT;
     s.TwoSided = false;
+    scenes.push_back(s);
+  }
+  {
+    Scene s;
+    s.Name = "lox light kit cut open by a plane";
+    s.Data = lox;
+    s.Property = ShadedProperty(lox, 0.2, 0.8, 0.5, 20.0);
+    s.Light = LIGHT_KIT;
+    double c[3];
+    lox->GetCenter(c);
+    s.Clip = vtkSmartPointer<vtkPlane>::New();
+    s.Clip->SetOrigin(c);
+    s.Clip->SetNormal(-0.3, 1.0, 0.2);
     scenes.push_back(s);
   }
   {
