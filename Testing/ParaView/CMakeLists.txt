@@ -44,6 +44,9 @@ foreach (mapper raycast cellproj)
     endif ()
   endforeach ()
 endforeach ()
+# Shading (TetVolume Shade) on 2 ranks against 1 rank, and unlike unshaded.
+tetvolume_paraview_test("MPI2.LOX.raycast.shaded" 1200 mpi --ranks 2 --mesh lox --mapper raycast
+  --shade --cameras oblique,closeup)
 tetvolume_paraview_test("ClientServer" 900 clientserver --mesh lox --mapper raycast
   --cameras oblique)
 # Bad input (bad_input.py): one clear message per rank, no crash, no hang.

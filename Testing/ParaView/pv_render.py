@@ -34,6 +34,7 @@ def main():
     ap.add_argument("--blend", default="Composite")
     ap.add_argument("--out", required=True)
     ap.add_argument("--connect", default="")
+    ap.add_argument("--shade", action="store_true", help="the volume property's Shade on")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
 
@@ -51,6 +52,9 @@ def main():
     disp = pv_scene.show(reader, view, args.scalars, tf, args.mapper, args.association)
     disp.TetVolumeOpacityThreshold = args.opacity_threshold
     disp.TetVolumeBlendMode = args.blend
+    if args.shade:
+        disp.TetVolumeShade = 1
+        disp.TetVolumeSpecular = 0.5
 
     for kind in args.cameras.split(","):
         cam = tvscene.camera(bounds, kind)

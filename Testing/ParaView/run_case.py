@@ -136,9 +136,20 @@ class Case:
 
     def mpi(self):
         one, many = os.path.join(self.out, "ranks1"), os.path.join(self.out, "ranks%d" % self.a.ranks)
-        self.pvbatch(1, one, self.a.cameras)
-        self.pvbatch(self.a.ranks, many, self.a.cameras)
+        shade = ["--shade"] if self.a.shade else []
+        self.pvbatch(1, one, self.a.cameras, shade)
+        self.pvbatch(self.a.ranks, many, self.a.cameras, shade)
         failures = []
+        if self.a.shade:
+            # Shading must show: the unshaded picture differs.
+            plain = os.path.join(self.out, "unshaded")
+            self.pvbatch(1, plain, self.a.cameras)
+            for cam in self.a.cameras.split(","):
+                name = "%s-%s.png" % (self.a.mapper, cam)
+                r = compare.compare(os.path.join(one, name), os.path.join(plain, name), 2)
+                log("shaded vs unshaded %s: worst %d/255" % (cam, r.get("worst", -1)))
+                if not r.get("worst", 0) > 20:
+                    failures.append("shaded vs unshaded %s: no difference" % cam)
         for cam in self.a.cameras.split(","):
             name = "%s-%s.png" % (self.a.mapper, cam)
             self.check(os.path.join(many, name), os.path.join(one, name),
@@ -245,6 +256,8 @@ def main():
                     help="against the exact reference")
     ap.add_argument("--timeout", type=int, default=400)
     ap.add_argument("--cases", default="", help="badinput: these cases only (comma-separated)")
+    ap.add_argument("--shade", action="store_true",
+                    help="mpi: with ParaView's Shade property on (and unshaded must differ)")
     args = ap.parse_args()
     t0 = time.time()
     case = Case(args)

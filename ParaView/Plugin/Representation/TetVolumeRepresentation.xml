@@ -54,6 +54,54 @@
           distance (as the image-data volume mapper).
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="TetVolumeShade"
+                         label="Shade"
+                         command="SetTetShade"
+                         number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool" />
+        <Documentation>
+          Light the volume (Blinn-Phong, each tet's scalar gradient as the
+          normal, under the view's lights), exactly; point scalars,
+          composite blending.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TetVolumeAmbient"
+                            label="Ambient"
+                            command="SetTetAmbient"
+                            number_of_elements="1"
+                            default_values="0.1"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Shading: ambient coefficient.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TetVolumeDiffuse"
+                            label="Diffuse"
+                            command="SetTetDiffuse"
+                            number_of_elements="1"
+                            default_values="0.7"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Shading: diffuse coefficient.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TetVolumeSpecular"
+                            label="Specular"
+                            command="SetTetSpecular"
+                            number_of_elements="1"
+                            default_values="0.2"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>Shading: specular coefficient.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TetVolumeSpecularPower"
+                            label="Specular Power"
+                            command="SetTetSpecularPower"
+                            number_of_elements="1"
+                            default_values="10"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="1" max="128" />
+        <Documentation>Shading: specular exponent.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="TetVolumeOpacityThreshold"
                             label="Opacity Threshold"
                             command="SetTetOpacityThreshold"
@@ -117,6 +165,11 @@
             <Property name="TetVolumeMaximumPeels" />
             <Property name="TetVolumeMaximumStepsPerRay" />
             <Property name="TetVolumeMergeDuplicatePoints" />
+            <Property name="TetVolumeShade" />
+            <Property name="TetVolumeAmbient" />
+            <Property name="TetVolumeDiffuse" />
+            <Property name="TetVolumeSpecular" />
+            <Property name="TetVolumeSpecularPower" />
           </PropertyGroup>
         </ExposedProperties>
       </SubProxy>

@@ -260,6 +260,32 @@ void vtkTetVolumeRepresentation::SetTetOpacityThreshold(double threshold)
 }
 
 //------------------------------------------------------------------------------
+void vtkTetVolumeRepresentation::SetTetShade(bool shade)
+{
+  this->Property->SetShade(shade ? 1 : 0);
+}
+
+void vtkTetVolumeRepresentation::SetTetAmbient(double ambient)
+{
+  this->Property->SetAmbient(ambient);
+}
+
+void vtkTetVolumeRepresentation::SetTetDiffuse(double diffuse)
+{
+  this->Property->SetDiffuse(diffuse);
+}
+
+void vtkTetVolumeRepresentation::SetTetSpecular(double specular)
+{
+  this->Property->SetSpecular(specular);
+}
+
+void vtkTetVolumeRepresentation::SetTetSpecularPower(double power)
+{
+  this->Property->SetSpecularPower(power);
+}
+
+//------------------------------------------------------------------------------
 void vtkTetVolumeRepresentation::SetTetMaximumPeels(int peels)
 {
   this->RayCast->SetMaximumPeels(peels);

@@ -77,6 +77,19 @@ public:
   void SetTetMaximumStepsPerRay(int steps);
   ///@}
 
+  ///@{
+  /**
+   * Shading, forwarded to the volume property (component 0): both mappers
+   * light each tet with its scalar gradient under the view's lights (exact,
+   * see the README).  ParaView 5.11's own Shade is an image-volume property.
+   */
+  void SetTetShade(bool shade);
+  void SetTetAmbient(double ambient);
+  void SetTetDiffuse(double diffuse);
+  void SetTetSpecular(double specular);
+  void SetTetSpecularPower(double power);
+  ///@}
+
   vtkGPUTetraRayCastMapper* GetRayCastMapper();
   vtkGPUCellProjectionMapper* GetCellProjectionMapper();
 
