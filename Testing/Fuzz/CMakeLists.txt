@@ -6,7 +6,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(TetVolumeFuzz CXX)
 set(CMAKE_CXX_STANDARD 17)
-find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonMath
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonMath CommonSystem
   FiltersGeneral RenderingCore RenderingVolume)
 find_package(glm REQUIRED)
 set(src "${CMAKE_CURRENT_SOURCE_DIR}/../../Rendering")
