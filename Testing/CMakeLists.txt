@@ -62,7 +62,7 @@ foreach (test IN LISTS tetvolume_cxx_tests)
     COMMAND TetVolumeCxxTests ${test}
       -D "${TETVOLUME_DATA_DIR}" -V "${TETVOLUME_BASELINE_DIR}/${test}.png"
       -T "${TETVOLUME_TEMP_DIR}" ${${test}_ARGS})
-  if (test MATCHES "GPU|Hostile|Headless|TimeSeries")
+  if (test MATCHES "GPU|Hostile|Headless|TimeSeries|Shading")
     set(labels "cxx;gl")
   else ()
     set(labels "cxx")
